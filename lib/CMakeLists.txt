@@ -1,0 +1,30 @@
+# One static library per module, built from every .cpp in its folder. Modules and their allowed
+# dependencies are listed in lib/README.md; a stage never links another stage.
+function(gs_add_module name)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  if(sources)
+    add_library(gs_${name} STATIC ${sources})
+    target_include_directories(gs_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(gs_${name} PUBLIC ${ARG_DEPS})
+  else()  # a module still being written: headers only
+    add_library(gs_${name} INTERFACE)
+    target_include_directories(gs_${name} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(gs_${name} INTERFACE ${ARG_DEPS})
+  endif()
+endfunction()
+
+configure_file(core/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/version.h @ONLY)
+
+gs_add_module(core DEPS CGAL::CGAL Eigen3::Eigen nlohmann_json::nlohmann_json CLI11::CLI11
+              GDAL::GDAL opencv_core opencv_imgproc opencv_imgcodecs Threads::Threads)
+target_include_directories(gs_core PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+gs_add_module(visibility DEPS gs_core)
+gs_add_module(polygonize DEPS gs_core)
+gs_add_module(simplify DEPS gs_core)
+gs_add_module(sweep DEPS gs_core)
+gs_add_module(cover DEPS gs_core gs_visibility)
+gs_add_module(assign DEPS gs_core)
+gs_add_module(fly DEPS gs_core)
+gs_add_module(verify DEPS gs_core gs_visibility)
+gs_add_module(render DEPS gs_core gs_visibility)

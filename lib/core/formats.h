@@ -1,0 +1,143 @@
+#pragma once
+// The in-memory form of every file the stages exchange. Each struct mirrors one JSON Schema in
+// schemas/<kind>.schema.json; reading and writing live in formats_io.{h,cpp}. Stages take and
+// return these structs, so a test can call a stage without touching a file.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/geometry.h"
+
+namespace gs {
+
+// ---- gs-polygon/1 (gs-polygonize) and gs-simple/1 (gs-simplify) -------------------------------
+
+// Free space as an outer ring (counter-clockwise) and holes (clockwise), world metres.
+struct PolygonWithHoles {
+  Ring outer;
+  std::vector<Ring> holes;
+};
+
+// A bridge joins a hole to the boundary built so far: from a point of that boundary to a point of
+// the hole. In the bridged polygon it appears as two coincident edges of opposite direction.
+struct Bridge {
+  int hole = 0;  // index into SimplePolygon::kept_holes
+  Point2 from, to;
+};
+
+// The weakly simple polygon the sweep runs on. Edge i runs from vertices[i] to vertices[i+1]
+// (cyclic); artificial[i] marks the edges that are bridges rather than real boundary.
+struct BridgedPolygon {
+  std::vector<Point2> vertices;
+  std::vector<bool> artificial;
+  size_t size() const { return vertices.size(); }
+};
+
+struct SimplePolygon {
+  PolygonWithHoles simplified;  // after Douglas–Peucker, small holes dropped
+  std::vector<Bridge> bridges;  // in the order they were made; bridges[k].hole == k
+  BridgedPolygon bridged;
+};
+
+// ---- gs-sweep/1 (gs-sweep) --------------------------------------------------------------------
+
+// One step of an obstacle sequence: edge `edge` reached between its neighbours `left`, `right`
+// (edge indices of the bridged polygon) at `split_point`.
+struct SplitEvent {
+  int edge = 0;
+  int left = 0, right = 0;
+  Point2 split_point;
+  double step_cost = 0;      // μ: UAV cost while the split happens (2D)
+  double blocking_after = 0; // B(S ∪ {o}) after the step (2D)
+  double adapted_step_cost = 0;  // μ plus the guards of half-reached bridges
+};
+
+struct SweepLine {
+  Polyline points;  // world metres
+  double cost = 0;  // |l| / (2 s_range)
+};
+
+// L(t): the lines present at one time step.
+struct SweepStep {
+  std::vector<SweepLine> lines;
+  int event = -1;  // index of the split event this step belongs to (-1: initial/final)
+};
+
+struct ChoiceSetStats {
+  int subset_size = 0;   // k
+  size_t choice_sets = 0;
+  size_t max_profiles = 0;
+  double mean_profiles = 0;
+};
+
+struct SweepPlan {
+  std::string method;      // "choice-set" | "exact" | "given"
+  int root = 0;
+  std::vector<int> order;  // edges in the order they are reached, root excluded
+  std::vector<SplitEvent> events;
+  double cost_2d = 0;      // max μ
+  double cost_adapted = 0; // max μ with bridge guards
+  int team_estimate_2d = 0;       // ceil(cost_2d)
+  int team_estimate_adapted = 0;  // ceil(cost_adapted)
+  std::vector<ChoiceSetStats> profile_stats;  // empty unless method == "choice-set"
+  std::vector<SweepStep> steps;               // L(1..T)
+};
+
+// ---- gs-poses/1 (gs-cover) --------------------------------------------------------------------
+
+struct Pose {
+  Point3 position;  // z = terrain height + flight height above ground
+  int line = 0;     // index into SweepStep::lines of the same step
+};
+
+struct PoseStep {
+  std::vector<Pose> poses;
+};
+
+struct PoseSet {
+  std::vector<PoseStep> steps;
+  int team_size = 0;  // max over steps of poses.size()
+};
+
+// ---- gs-plan/1 (gs-assign) --------------------------------------------------------------------
+
+struct UavPlan {
+  std::vector<Point3> waypoints;       // one per step
+  std::vector<double> planned_arrival; // seconds from mission start, one per step
+  std::vector<int> pose;               // index into PoseStep::poses, -1 when holding
+};
+
+struct Plan {
+  int team_size = 0;
+  std::vector<UavPlan> uavs;
+  double planned_mission_time = 0;  // seconds
+  double planned_total_distance = 0;  // metres, all UAVs
+};
+
+// ---- gs-flight/1 (gs-fly) ---------------------------------------------------------------------
+
+struct FlightSample {
+  double t = 0;
+  int uav = 0;
+  int step = 0;
+  Point3 position;
+  Point3 velocity;
+  double roll = 0, pitch = 0, yaw = 0;
+  bool waiting = false;
+};
+
+struct UavStatistics {
+  double total_distance = 0;  // metres
+  double total_waiting = 0;   // seconds
+  double average_velocity = 0;  // m/s, distance / time moving
+};
+
+struct FlightSummary {
+  double mission_time = 0;  // seconds
+  std::vector<UavStatistics> uavs;
+  double min_terrain_clearance = 0;  // metres
+  double min_separation = 0;         // metres between any two UAVs
+};
+
+}  // namespace gs

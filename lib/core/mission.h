@@ -1,0 +1,58 @@
+#pragma once
+// Mission parameters (gs-mission/1) and map description (gs-map/1). Defaults are documented in
+// docs/formats.md and in schemas/mission.schema.json.
+#include <optional>
+#include <string>
+
+#include "core/raster.h"
+
+namespace gs {
+
+struct Mission {
+  // Sensing
+  double flight_height = 6.0;   // h_r: UAV height above the ground, metres
+  double sensor_range = 4.2;    // s_range: horizontal detection range, metres
+  double target_height = 0.2;   // h_t: height of a target's top above the ground, metres
+  // Polygons
+  double alpha = 10.0;          // alpha shape parameter, a squared radius, in cells²
+  double epsilon = 10.0;        // Douglas–Peucker tolerance, in cells
+  double min_hole_area = 40.0;  // holes with a smaller area are dropped, in cells²
+  // Sweep
+  double line_step = 0;         // δ: max Hausdorff distance between consecutive lines, metres;
+                                // 0 = sensor_range / 2
+  // Flight
+  double max_speed = 1.0;       // m/s
+  double max_acceleration = 1.0;  // m/s²
+  double clearance = 1.0;       // minimum height above terrain along a transfer, metres
+
+  double delta() const { return line_step > 0 ? line_step : sensor_range / 2; }
+};
+
+enum class ElevationEncoding { metres, scaled };
+
+// How the map's elevation raster and optional class mask are read and classified.
+struct MapSpec {
+  std::string name;
+  std::string elevation_path;    // resolved against the map.json's folder
+  double height_scale = 1.0;     // metres per raster unit (grey level)
+  double height_offset = 0.0;    // metres added after scaling
+  std::optional<double> resolution;  // metres per cell; from the GeoTIFF when absent
+  std::optional<std::pair<double, double>> origin;  // top-left corner; from the GeoTIFF when absent
+  std::string crs;
+  // Classification (DESIGN §3)
+  bool height_classification = true;
+  double wall_height = 1.0;   // metres
+  double flat_height = 0.3;   // metres
+  int grow_obstacles = 1;     // cells
+  int border = 2;             // cells around the image that count as wall
+  // Class mask
+  std::string mask_path;      // empty: none
+  int mask_wall_threshold = 100;  // a cell is wall unless R, G and B are all > threshold
+  bool mask_vegetation = true;    // green (R < 120, G > 200, B < 120) = vegetation
+  double shrub_height = 0.5;  // metres that vegetation adds to what blocks sight
+  // Start of the reachable free space
+  std::optional<Cell> start;
+  std::string mission_path;   // default mission for this map, may be empty
+};
+
+}  // namespace gs

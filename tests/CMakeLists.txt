@@ -1,0 +1,30 @@
+find_package(GTest REQUIRED)
+
+# Shared test helpers: synthetic data generators and paths to the bundled data.
+file(GLOB testing_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/testing/*.cpp)
+add_library(gs_testing STATIC ${testing_sources})
+target_include_directories(gs_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gs_testing PUBLIC gs_core GTest::gtest)
+target_compile_definitions(gs_testing PUBLIC GS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GS_BINARY_DIR="${CMAKE_BINARY_DIR}")
+include(GoogleTest)
+
+# tests/unit/<module>/*.cpp → one GoogleTest executable per module.
+file(GLOB unit_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*)
+foreach(dir ${unit_dirs})
+  if(IS_DIRECTORY ${dir})
+    get_filename_component(module ${dir} NAME)
+    file(GLOB sources CONFIGURE_DEPENDS ${dir}/*.cpp)
+    if(sources)
+      add_executable(test_${module} ${sources})
+      target_link_libraries(test_${module} PRIVATE gs_${module} gs_testing GTest::gtest_main)
+      target_compile_definitions(test_${module} PRIVATE
+        GS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GS_BINARY_DIR="${CMAKE_BINARY_DIR}")
+      gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+    endif()
+  endif()
+endforeach()
+
+add_subdirectory(bench)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
+  add_subdirectory(cli)
+endif()

@@ -1,0 +1,11 @@
+# tools/gs-<stage>/main.cpp: parse options, call the stage's library function, write.
+file(GLOB tool_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gs-*)
+foreach(dir ${tool_dirs})
+  if(EXISTS ${dir}/main.cpp)
+    get_filename_component(tool ${dir} NAME)
+    string(REPLACE "gs-" "" stage ${tool})
+    add_executable(${tool} ${dir}/main.cpp)
+    target_link_libraries(${tool} PRIVATE gs_${stage} gs_core)
+    set_target_properties(${tool} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+  endif()
+endforeach()
