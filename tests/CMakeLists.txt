@@ -28,3 +28,8 @@ add_subdirectory(bench)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
+
+# The seeded generator of the bundled maps (scripts/generate-maps runs it).
+add_executable(gs-make-maps ${PROJECT_SOURCE_DIR}/scripts/mapgen/make_maps.cpp)
+target_link_libraries(gs-make-maps PRIVATE opencv_core opencv_imgcodecs)
+set_target_properties(gs-make-maps PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -111,6 +111,9 @@ struct UavPlan {
 struct Plan {
   int team_size = 0;
   std::vector<UavPlan> uavs;
+  // Where each UAV is at mission start (t = 0), one per UAV; empty when every UAV starts at its
+  // step-1 waypoint (the default of gs-assign).
+  std::vector<Point3> launch;
   double planned_mission_time = 0;  // seconds
   double planned_total_distance = 0;  // metres, all UAVs
 };

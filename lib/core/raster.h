@@ -67,6 +67,7 @@ inline bool traversable(Terrain t) { return t == Terrain::free || t == Terrain::
 struct Terrain25D {
   Grid<float> height;         // metres
   Grid<Terrain> terrain;      // classification
+  Grid<uint8_t> reachable;    // 1 for the cells of E: traversable and connected to the start
   GeoTransform geo;
   double shrub_height = 0.0;  // metres that vegetation adds to what blocks sight
 };

@@ -1,0 +1,320 @@
+#include "core/formats_io.h"
+
+#include <cmath>
+
+#include "core/error.h"
+
+namespace gs {
+namespace {
+
+Json ring_json(const Ring& ring) {
+  Json a = Json::array();
+  for (const auto& p : ring) a.push_back(to_json(p));
+  return a;
+}
+
+Ring read_ring(const JsonView& v, size_t min_size) {
+  size_t n = v.array_size();
+  if (n < min_size) v.fail("must have at least " + std::to_string(min_size) + " points");
+  Ring ring;
+  ring.reserve(n);
+  for (size_t i = 0; i < n; ++i) ring.push_back(v[i].point2());
+  return ring;
+}
+
+Json polyline_json(const Polyline& line) { return ring_json(line); }
+
+template <class T, class F>
+std::vector<T> read_array(const JsonView& v, F&& read_one) {
+  size_t n = v.array_size();
+  std::vector<T> out;
+  out.reserve(n);
+  for (size_t i = 0; i < n; ++i) out.push_back(read_one(v[i]));
+  return out;
+}
+
+int read_index(const JsonView& v, long long limit) {
+  return static_cast<int>(v.integer_in(0, limit - 1));
+}
+
+}  // namespace
+
+void append_body(Json& doc, const Json& body) {
+  for (auto it = body.begin(); it != body.end(); ++it) doc[it.key()] = it.value();
+}
+
+// ---- polygon ------------------------------------------------------------------------------------
+
+Json polygon_body(const PolygonWithHoles& p) {
+  Json holes = Json::array();
+  for (const auto& h : p.holes) holes.push_back(ring_json(h));
+  return {{"outer", ring_json(p.outer)}, {"holes", holes}};
+}
+
+PolygonWithHoles read_polygon_body(const JsonView& root) {
+  PolygonWithHoles p;
+  p.outer = read_ring(root["outer"], 3);
+  p.holes = read_array<Ring>(root["holes"], [](const JsonView& h) { return read_ring(h, 3); });
+  return p;
+}
+
+// ---- simple -------------------------------------------------------------------------------------
+
+Json simple_body(const SimplePolygon& s) {
+  Json bridges = Json::array();
+  for (const auto& b : s.bridges)
+    bridges.push_back({{"hole", b.hole}, {"from", to_json(b.from)}, {"to", to_json(b.to)}});
+  Json vertices = Json::array(), artificial = Json::array();
+  for (size_t i = 0; i < s.bridged.size(); ++i) {
+    vertices.push_back(to_json(s.bridged.vertices[i]));
+    if (s.bridged.artificial[i]) artificial.push_back(i);
+  }
+  Json body = polygon_body(s.simplified);
+  body["bridges"] = bridges;
+  body["bridged"] = {{"vertices", vertices}, {"artificial_edges", artificial}};
+  return body;
+}
+
+SimplePolygon read_simple_body(const JsonView& root) {
+  SimplePolygon s;
+  s.simplified = read_polygon_body(root);
+  auto bridges = root["bridges"];
+  for (size_t i = 0; i < bridges.array_size(); ++i) {
+    auto b = bridges[i];
+    b.only_keys({"hole", "from", "to"});
+    Bridge bridge{read_index(b["hole"], static_cast<long long>(s.simplified.holes.size())),
+                  b["from"].point2(), b["to"].point2()};
+    s.bridges.push_back(bridge);
+  }
+  auto bridged = root["bridged"];
+  bridged.only_keys({"vertices", "artificial_edges"});
+  s.bridged.vertices = read_ring(bridged["vertices"], 3);
+  s.bridged.artificial.assign(s.bridged.vertices.size(), false);
+  auto art = bridged["artificial_edges"];
+  for (size_t i = 0; i < art.array_size(); ++i) {
+    int e = read_index(art[i], static_cast<long long>(s.bridged.size()));
+    if (s.bridged.artificial[e]) art[i].fail("edge listed twice");
+    s.bridged.artificial[e] = true;
+  }
+  if (art.array_size() != 2 * s.bridges.size())
+    art.fail("must list two edges per bridge (" + std::to_string(2 * s.bridges.size()) + ")");
+  return s;
+}
+
+// ---- sweep --------------------------------------------------------------------------------------
+
+Json sweep_body(const SweepPlan& s) {
+  Json events = Json::array();
+  for (const auto& e : s.events)
+    events.push_back({{"edge", e.edge},
+                      {"left", e.left},
+                      {"right", e.right},
+                      {"split_point", to_json(e.split_point)},
+                      {"step_cost", e.step_cost},
+                      {"blocking_after", e.blocking_after},
+                      {"adapted_step_cost", e.adapted_step_cost}});
+  Json stats = Json::array();
+  for (const auto& st : s.profile_stats)
+    stats.push_back({{"subset_size", st.subset_size},
+                     {"choice_sets", st.choice_sets},
+                     {"max_profiles", st.max_profiles},
+                     {"mean_profiles", st.mean_profiles}});
+  Json steps = Json::array();
+  for (const auto& step : s.steps) {
+    Json lines = Json::array();
+    for (const auto& l : step.lines) lines.push_back({{"points", polyline_json(l.points)}, {"cost", l.cost}});
+    steps.push_back({{"event", step.event}, {"lines", lines}});
+  }
+  return {{"method", s.method},
+          {"root", s.root},
+          {"order", s.order},
+          {"cost_2d", s.cost_2d},
+          {"cost_adapted", s.cost_adapted},
+          {"team_estimate_2d", s.team_estimate_2d},
+          {"team_estimate_adapted", s.team_estimate_adapted},
+          {"events", events},
+          {"profile_stats", stats},
+          {"steps", steps}};
+}
+
+SweepPlan read_sweep_body(const JsonView& root) {
+  SweepPlan s;
+  s.method = root["method"].string();
+  s.root = static_cast<int>(root["root"].integer_in(0, 1 << 30));
+  s.order = read_array<int>(root["order"], [](const JsonView& v) { return static_cast<int>(v.integer_in(0, 1 << 30)); });
+  s.cost_2d = root["cost_2d"].non_negative();
+  s.cost_adapted = root["cost_adapted"].non_negative();
+  s.team_estimate_2d = static_cast<int>(root["team_estimate_2d"].integer_in(0, 1 << 30));
+  s.team_estimate_adapted = static_cast<int>(root["team_estimate_adapted"].integer_in(0, 1 << 30));
+  s.events = read_array<SplitEvent>(root["events"], [](const JsonView& v) {
+    v.only_keys({"edge", "left", "right", "split_point", "step_cost", "blocking_after", "adapted_step_cost"});
+    SplitEvent e;
+    e.edge = static_cast<int>(v["edge"].integer_in(0, 1 << 30));
+    e.left = static_cast<int>(v["left"].integer_in(0, 1 << 30));
+    e.right = static_cast<int>(v["right"].integer_in(0, 1 << 30));
+    e.split_point = v["split_point"].point2();
+    e.step_cost = v["step_cost"].non_negative();
+    e.blocking_after = v["blocking_after"].non_negative();
+    e.adapted_step_cost = v["adapted_step_cost"].non_negative();
+    return e;
+  });
+  s.profile_stats = read_array<ChoiceSetStats>(root["profile_stats"], [](const JsonView& v) {
+    v.only_keys({"subset_size", "choice_sets", "max_profiles", "mean_profiles"});
+    return ChoiceSetStats{static_cast<int>(v["subset_size"].integer_in(0, 1 << 30)),
+                          static_cast<size_t>(v["choice_sets"].integer_in(0, 1LL << 40)),
+                          static_cast<size_t>(v["max_profiles"].integer_in(0, 1LL << 40)),
+                          v["mean_profiles"].non_negative()};
+  });
+  size_t events = s.events.size();
+  s.steps = read_array<SweepStep>(root["steps"], [events](const JsonView& v) {
+    v.only_keys({"event", "lines"});
+    SweepStep step;
+    step.event = static_cast<int>(v["event"].integer_in(-1, static_cast<long long>(events) - 1));
+    step.lines = read_array<SweepLine>(v["lines"], [](const JsonView& l) {
+      l.only_keys({"points", "cost"});
+      return SweepLine{read_ring(l["points"], 1), l["cost"].non_negative()};
+    });
+    return step;
+  });
+  if (s.steps.empty()) root["steps"].fail("must have at least one step");
+  return s;
+}
+
+// ---- poses --------------------------------------------------------------------------------------
+
+Json poses_body(const PoseSet& p) {
+  Json steps = Json::array();
+  for (const auto& step : p.steps) {
+    Json poses = Json::array();
+    for (const auto& pose : step.poses) poses.push_back({{"position", to_json(pose.position)}, {"line", pose.line}});
+    steps.push_back({{"poses", poses}});
+  }
+  return {{"team_size", p.team_size}, {"steps", steps}};
+}
+
+PoseSet read_poses_body(const JsonView& root) {
+  PoseSet p;
+  p.team_size = static_cast<int>(root["team_size"].integer_in(0, 1 << 20));
+  p.steps = read_array<PoseStep>(root["steps"], [](const JsonView& v) {
+    v.only_keys({"poses"});
+    PoseStep step;
+    step.poses = read_array<Pose>(v["poses"], [](const JsonView& q) {
+      q.only_keys({"position", "line"});
+      return Pose{q["position"].point3(), static_cast<int>(q["line"].integer_in(0, 1 << 30))};
+    });
+    return step;
+  });
+  size_t most = 0;
+  for (const auto& s : p.steps) most = std::max(most, s.poses.size());
+  if (static_cast<size_t>(p.team_size) != most)
+    root["team_size"].fail("must equal the largest number of poses in a step (" + std::to_string(most) + ")");
+  if (p.steps.empty()) root["steps"].fail("must have at least one step");
+  return p;
+}
+
+// ---- plan ---------------------------------------------------------------------------------------
+
+Json plan_body(const Plan& p) {
+  Json uavs = Json::array();
+  for (const auto& u : p.uavs) {
+    Json waypoints = Json::array();
+    for (const auto& w : u.waypoints) waypoints.push_back(to_json(w));
+    uavs.push_back({{"waypoints", waypoints}, {"planned_arrival", u.planned_arrival}, {"pose", u.pose}});
+  }
+  return {{"team_size", p.team_size},
+          {"planned_mission_time", p.planned_mission_time},
+          {"planned_total_distance", p.planned_total_distance},
+          {"uavs", uavs}};
+}
+
+Plan read_plan_body(const JsonView& root) {
+  Plan p;
+  p.team_size = static_cast<int>(root["team_size"].integer_in(1, 1 << 20));
+  p.planned_mission_time = root["planned_mission_time"].non_negative();
+  p.planned_total_distance = root["planned_total_distance"].non_negative();
+  auto uavs = root["uavs"];
+  if (uavs.array_size() != static_cast<size_t>(p.team_size))
+    uavs.fail("must have team_size (" + std::to_string(p.team_size) + ") entries");
+  size_t steps = 0;
+  for (size_t i = 0; i < uavs.array_size(); ++i) {
+    auto u = uavs[i];
+    u.only_keys({"waypoints", "planned_arrival", "pose"});
+    UavPlan plan;
+    plan.waypoints = read_array<Point3>(u["waypoints"], [](const JsonView& v) { return v.point3(); });
+    plan.planned_arrival = read_array<double>(u["planned_arrival"], [](const JsonView& v) { return v.non_negative(); });
+    plan.pose = read_array<int>(u["pose"], [](const JsonView& v) { return static_cast<int>(v.integer_in(-1, 1 << 30)); });
+    if (i == 0) steps = plan.waypoints.size();
+    if (plan.waypoints.size() != steps || plan.planned_arrival.size() != steps || plan.pose.size() != steps)
+      u.fail("waypoints, planned_arrival and pose must all have one entry per step (" + std::to_string(steps) + ")");
+    if (steps == 0) u["waypoints"].fail("must have at least one step");
+    p.uavs.push_back(std::move(plan));
+  }
+  return p;
+}
+
+// ---- flight -------------------------------------------------------------------------------------
+
+Json flight_body(const FlightSummary& f) {
+  Json uavs = Json::array();
+  for (size_t i = 0; i < f.uavs.size(); ++i)
+    uavs.push_back({{"uav", i},
+                    {"total_distance", f.uavs[i].total_distance},
+                    {"total_waiting", f.uavs[i].total_waiting},
+                    {"average_velocity", f.uavs[i].average_velocity}});
+  return {{"team_size", f.uavs.size()},
+          {"mission_time", f.mission_time},
+          {"min_terrain_clearance", f.min_terrain_clearance},
+          {"min_separation", f.min_separation},
+          {"uavs", uavs}};
+}
+
+Json read_document(const std::string& path, const std::string& kind) {
+  Json doc = read_json_file(path);
+  open_document(doc, path, kind);
+  return doc;
+}
+
+// ---- whole files --------------------------------------------------------------------------------
+
+namespace {
+template <class F>
+auto read_file_of_kind(const std::string& path, const char* kind, F&& body) {
+  Json doc = read_json_file(path);
+  JsonView root = open_document(doc, path, kind);
+  return body(root);
+}
+}  // namespace
+
+PolygonWithHoles read_polygon_file(const std::string& path) {
+  return read_file_of_kind(path, "polygon", [](const JsonView& r) {
+    r.only_keys({GS_ENVELOPE_KEYS, "outer", "holes", "stats"});
+    return read_polygon_body(r);
+  });
+}
+SimplePolygon read_simple_file(const std::string& path) {
+  return read_file_of_kind(path, "simple", [](const JsonView& r) {
+    r.only_keys({GS_ENVELOPE_KEYS, "outer", "holes", "bridges", "bridged", "stats"});
+    return read_simple_body(r);
+  });
+}
+SweepPlan read_sweep_file(const std::string& path) {
+  return read_file_of_kind(path, "sweep", [](const JsonView& r) {
+    r.only_keys({GS_ENVELOPE_KEYS, "method", "root", "order", "cost_2d", "cost_adapted", "team_estimate_2d",
+                 "team_estimate_adapted", "events", "profile_stats", "steps", "stats"});
+    return read_sweep_body(r);
+  });
+}
+PoseSet read_poses_file(const std::string& path) {
+  return read_file_of_kind(path, "poses", [](const JsonView& r) {
+    r.only_keys({GS_ENVELOPE_KEYS, "team_size", "steps", "stats"});
+    return read_poses_body(r);
+  });
+}
+Plan read_plan_file(const std::string& path) {
+  return read_file_of_kind(path, "plan", [](const JsonView& r) {
+    r.only_keys({GS_ENVELOPE_KEYS, "team_size", "planned_mission_time", "planned_total_distance", "uavs", "stats"});
+    return read_plan_body(r);
+  });
+}
+
+}  // namespace gs

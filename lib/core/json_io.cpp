@@ -1,0 +1,184 @@
+#include "core/json_io.h"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace gs {
+namespace {
+
+std::string line_and_column(const std::string& text, size_t byte) {
+  size_t line = 1, column = 1;
+  for (size_t i = 0; i < byte && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+std::string escape_pointer_token(const std::string& key) {
+  std::string out;
+  for (char c : key) {
+    if (c == '~') out += "~0";
+    else if (c == '/') out += "~1";
+    else out += c;
+  }
+  return out;
+}
+
+// nlohmann's messages start with "[json.exception.parse_error.101] parse error at line 1, column 5: ";
+// keep only what follows the last ": " of that preamble.
+std::string short_parse_message(const std::string& what) {
+  auto pos = what.find("syntax error while parsing");
+  if (pos != std::string::npos) return what.substr(pos);
+  pos = what.rfind(": ");
+  return pos == std::string::npos ? what : what.substr(pos + 2);
+}
+
+}  // namespace
+
+Json parse_json(const std::string& text, const std::string& name) {
+  // Duplicate keys are detected while parsing: nlohmann would silently keep the last one.
+  std::vector<std::set<std::string>> keys_per_object;
+  std::string duplicate;
+  auto callback = [&](int /*depth*/, Json::parse_event_t event, Json& parsed) {
+    switch (event) {
+      case Json::parse_event_t::object_start: keys_per_object.emplace_back(); break;
+      case Json::parse_event_t::object_end: keys_per_object.pop_back(); break;
+      case Json::parse_event_t::key:
+        if (!keys_per_object.empty() && !keys_per_object.back().insert(parsed.get<std::string>()).second &&
+            duplicate.empty())
+          duplicate = parsed.get<std::string>();
+        break;
+      default: break;
+    }
+    return true;
+  };
+  Json j;
+  try {
+    j = Json::parse(text, callback, /*allow_exceptions=*/true, /*ignore_comments=*/false);
+  } catch (const Json::parse_error& e) {
+    throw Error(name, line_and_column(text, e.byte == 0 ? 0 : e.byte - 1) + ": " +
+                          short_parse_message(e.what()));
+  }
+  if (!duplicate.empty()) throw Error(name, "duplicate key \"" + duplicate + "\"");
+  return j;
+}
+
+Json read_json_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path.string(), "cannot open file");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  return parse_json(buffer.str(), path.string());
+}
+
+std::string dump_json(const Json& j) { return j.dump(2) + "\n"; }
+
+void JsonView::fail(const std::string& what) const { throw Error(where(), what); }
+
+bool JsonView::has(const std::string& key) const { return j_->is_object() && j_->contains(key); }
+
+JsonView JsonView::operator[](const std::string& key) const {
+  expect_object();
+  auto it = j_->find(key);
+  if (it == j_->end()) fail("missing required member \"" + key + "\"");
+  return JsonView(*it, doc_, ptr_ + "/" + escape_pointer_token(key));
+}
+
+JsonView JsonView::operator[](size_t index) const {
+  if (!j_->is_array() || index >= j_->size()) fail("no element " + std::to_string(index));
+  return JsonView((*j_)[index], doc_, ptr_ + "/" + std::to_string(index));
+}
+
+std::optional<JsonView> JsonView::optional(const std::string& key) const {
+  expect_object();
+  auto it = j_->find(key);
+  if (it == j_->end() || it->is_null()) return std::nullopt;
+  return JsonView(*it, doc_, ptr_ + "/" + escape_pointer_token(key));
+}
+
+void JsonView::only_keys(std::initializer_list<const char*> allowed) const {
+  expect_object();
+  for (auto it = j_->begin(); it != j_->end(); ++it) {
+    bool known = false;
+    for (const char* a : allowed) known = known || it.key() == a;
+    if (!known)
+      JsonView(it.value(), doc_, ptr_ + "/" + escape_pointer_token(it.key())).fail("unknown member");
+  }
+}
+
+void JsonView::expect_object() const {
+  if (!j_->is_object()) fail("must be an object");
+}
+
+size_t JsonView::array_size() const {
+  if (!j_->is_array()) fail("must be an array");
+  return j_->size();
+}
+
+double JsonView::number() const {
+  if (!j_->is_number()) fail("must be a number");
+  double v = j_->get<double>();
+  if (!std::isfinite(v)) fail("must be finite");
+  return v;
+}
+
+double JsonView::positive() const {
+  double v = number();
+  if (!(v > 0)) fail("must be > 0");
+  return v;
+}
+
+double JsonView::non_negative() const {
+  double v = number();
+  if (v < 0) fail("must be >= 0");
+  return v;
+}
+
+long long JsonView::integer() const {
+  if (j_->is_number_integer()) return j_->get<long long>();
+  if (j_->is_number_float()) {
+    double v = j_->get<double>();
+    if (std::isfinite(v) && v == std::floor(v) && std::fabs(v) < 9e15) return static_cast<long long>(v);
+  }
+  fail("must be an integer");
+}
+
+long long JsonView::integer_in(long long lo, long long hi) const {
+  long long v = integer();
+  if (v < lo || v > hi) fail("must be between " + std::to_string(lo) + " and " + std::to_string(hi));
+  return v;
+}
+
+bool JsonView::boolean() const {
+  if (!j_->is_boolean()) fail("must be true or false");
+  return j_->get<bool>();
+}
+
+std::string JsonView::string() const {
+  if (!j_->is_string()) fail("must be a string");
+  return j_->get<std::string>();
+}
+
+Point2 JsonView::point2() const {
+  if (array_size() != 2) fail("must be [x, y]");
+  return {(*this)[0].number(), (*this)[1].number()};
+}
+
+Point3 JsonView::point3() const {
+  if (array_size() != 3) fail("must be [x, y, z]");
+  return {(*this)[0].number(), (*this)[1].number(), (*this)[2].number()};
+}
+
+Json to_json(const Point2& p) { return Json::array({p.x(), p.y()}); }
+Json to_json(const Point3& p) { return Json::array({p.x, p.y, p.z}); }
+
+}  // namespace gs

@@ -1,0 +1,143 @@
+#include "core/map_io.h"
+
+#include "core/error.h"
+
+namespace gs {
+namespace {
+
+std::string flag_name(const char* key) {
+  std::string s = key;
+  for (auto& c : s)
+    if (c == '_') c = '-';
+  return s;
+}
+
+std::filesystem::path resolve(const std::filesystem::path& base_dir, const std::string& p) {
+  std::filesystem::path path(p);
+  return path.is_absolute() ? path : (base_dir / path).lexically_normal();
+}
+
+}  // namespace
+
+const std::vector<MissionParameter>& mission_parameters() {
+  static const std::vector<MissionParameter> table = {
+      {"flight_height", &Mission::flight_height, "m", "UAV height above the ground (h_r)"},
+      {"sensor_range", &Mission::sensor_range, "m", "horizontal detection range (s_range)"},
+      {"target_height", &Mission::target_height, "m", "height of a target's top (h_t)"},
+      {"alpha", &Mission::alpha, "cells^2", "alpha-shape parameter, a squared radius"},
+      {"epsilon", &Mission::epsilon, "cells", "Douglas-Peucker tolerance"},
+      {"min_hole_area", &Mission::min_hole_area, "cells^2", "smaller holes are dropped"},
+      {"line_step", &Mission::line_step, "m", "max distance between consecutive lines; 0 = s_range/2"},
+      {"max_speed", &Mission::max_speed, "m/s", "UAV maximum speed"},
+      {"max_acceleration", &Mission::max_acceleration, "m/s^2", "UAV maximum acceleration"},
+      {"clearance", &Mission::clearance, "m", "minimum height above terrain in transfers"},
+  };
+  return table;
+}
+
+Mission read_mission_file(const std::filesystem::path& path, Mission base) {
+  Json doc = read_json_file(path);
+  JsonView root(doc, path.string());
+  root.expect_object();
+  std::string schema = root["schema"].string();
+  if (schema != "gs-mission/1") root["schema"].fail("expected \"gs-mission/1\", found \"" + schema + "\"");
+  for (auto it = doc.begin(); it != doc.end(); ++it) {
+    if (it.key() == "schema" || it.key() == "description") continue;
+    const MissionParameter* found = nullptr;
+    for (const auto& p : mission_parameters())
+      if (it.key() == p.key) found = &p;
+    if (!found) root[it.key()].fail("unknown mission parameter");
+    JsonView v = root[it.key()];
+    base.*(found->member) = (it.key() == "line_step") ? v.non_negative() : v.positive();
+  }
+  return base;
+}
+
+MapSpec read_map_spec(const std::filesystem::path& map_json) {
+  Json doc = read_json_file(map_json);
+  JsonView root(doc, map_json.string());
+  root.only_keys({"schema", "name", "description", "elevation", "resolution", "origin", "crs",
+                  "classification", "mask", "start", "mission"});
+  std::string schema = root["schema"].string();
+  if (schema != "gs-map/1") root["schema"].fail("expected \"gs-map/1\", found \"" + schema + "\"");
+  const auto dir = map_json.parent_path();
+  MapSpec spec;
+  spec.name = root["name"].string();
+  auto elevation = root["elevation"];
+  elevation.only_keys({"file", "scale", "offset"});
+  spec.elevation_path = resolve(dir, elevation["file"].string()).string();
+  if (auto s = elevation.optional("scale")) spec.height_scale = s->positive();
+  if (auto o = elevation.optional("offset")) spec.height_offset = o->number();
+  if (auto r = root.optional("resolution")) spec.resolution = r->positive();
+  if (auto o = root.optional("origin")) {
+    Point2 p = o->point2();
+    spec.origin = std::make_pair(p.x(), p.y());
+  }
+  if (auto c = root.optional("crs")) spec.crs = c->string();
+  if (auto cls = root.optional("classification")) {
+    cls->only_keys({"height_rule", "wall_height", "flat_height", "grow", "border"});
+    if (auto v = cls->optional("height_rule")) spec.height_classification = v->boolean();
+    if (auto v = cls->optional("wall_height")) spec.wall_height = v->positive();
+    if (auto v = cls->optional("flat_height")) spec.flat_height = v->positive();
+    if (auto v = cls->optional("grow")) spec.grow_obstacles = static_cast<int>(v->integer_in(0, 100));
+    if (auto v = cls->optional("border")) spec.border = static_cast<int>(v->integer_in(0, 100));
+  }
+  if (auto mask = root.optional("mask")) {
+    mask->only_keys({"file", "wall_threshold", "vegetation", "shrub_height"});
+    spec.mask_path = resolve(dir, (*mask)["file"].string()).string();
+    if (auto v = mask->optional("wall_threshold")) spec.mask_wall_threshold = static_cast<int>(v->integer_in(0, 255));
+    if (auto v = mask->optional("vegetation")) spec.mask_vegetation = v->boolean();
+    if (auto v = mask->optional("shrub_height")) spec.shrub_height = v->non_negative();
+  }
+  if (!spec.height_classification && spec.mask_path.empty())
+    root["classification"]["height_rule"].fail("is false but the map has no mask: nothing would be a wall");
+  if (auto start = root.optional("start")) {
+    start->only_keys({"col", "row"});
+    spec.start = Cell{static_cast<int>((*start)["col"].integer_in(-1000000000, 1000000000)),
+                      static_cast<int>((*start)["row"].integer_in(-1000000000, 1000000000))};
+  }
+  if (auto m = root.optional("mission")) spec.mission_path = resolve(dir, m->string()).string();
+  return spec;
+}
+
+void add_mission_options(CLI::App& app, MissionOptions& options, const std::vector<std::string>& keys) {
+  app.add_option("--mission", options.mission_file, "Mission parameters file (gs-mission/1)")
+      ->check(CLI::ExistingFile);
+  for (const auto& p : mission_parameters()) {
+    bool wanted = false;
+    for (const auto& k : keys) wanted = wanted || k == p.key;
+    if (!wanted) continue;
+    std::string key = p.key;
+    auto* opt = app.add_option_function<double>(
+        "--" + flag_name(p.key), [&options, key](const double& v) { options.flags[key] = v; },
+        std::string(p.description) + " [" + p.unit + "]");
+    opt->check(key == "line_step" ? CLI::NonNegativeNumber : CLI::PositiveNumber);
+  }
+}
+
+Mission resolve_mission(const MissionOptions& options, const MapSpec* map) {
+  Mission m;
+  if (map && !map->mission_path.empty()) m = read_mission_file(map->mission_path, m);
+  if (!options.mission_file.empty()) m = read_mission_file(options.mission_file, m);
+  for (const auto& [key, value] : options.flags)
+    for (const auto& p : mission_parameters())
+      if (key == p.key) m.*(p.member) = value;
+  return m;
+}
+
+std::vector<std::filesystem::path> mission_sources(const MissionOptions& options, const MapSpec* map) {
+  std::vector<std::filesystem::path> files;
+  if (map && !map->mission_path.empty()) files.emplace_back(map->mission_path);
+  if (!options.mission_file.empty()) files.emplace_back(options.mission_file);
+  return files;
+}
+
+Json mission_to_json(const Mission& m, const std::vector<std::string>& keys) {
+  Json j = Json::object();
+  for (const auto& p : mission_parameters())
+    for (const auto& k : keys)
+      if (k == p.key) j[p.key] = m.*(p.member);
+  return j;
+}
+
+}  // namespace gs

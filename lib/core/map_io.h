@@ -1,0 +1,42 @@
+#pragma once
+// map.json (gs-map/1) and mission files (gs-mission/1), and the mission options every tool shares.
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "core/json_io.h"
+#include "core/mission.h"
+
+namespace gs {
+
+// Paths inside the map are resolved against the map file's folder.
+MapSpec read_map_spec(const std::filesystem::path& map_json);
+Mission read_mission_file(const std::filesystem::path& path, Mission base = {});
+
+// A mission parameter as tools expose it: "--sensor-range" ⇄ Mission::sensor_range.
+struct MissionParameter {
+  const char* key;  // JSON member and flag name with '_' → '-'
+  double Mission::*member;
+  const char* unit;
+  const char* description;
+};
+const std::vector<MissionParameter>& mission_parameters();
+
+// --mission FILE plus one flag per named parameter. Precedence, lowest first: built-in defaults,
+// the map's own mission file, --mission, flags.
+struct MissionOptions {
+  std::string mission_file;
+  std::map<std::string, double> flags;
+};
+void add_mission_options(CLI::App& app, MissionOptions& options, const std::vector<std::string>& keys);
+Mission resolve_mission(const MissionOptions& options, const MapSpec* map);
+
+Json mission_to_json(const Mission& m, const std::vector<std::string>& keys);
+// The files a resolved mission came from, for an output's "inputs".
+std::vector<std::filesystem::path> mission_sources(const MissionOptions& options, const MapSpec* map);
+
+}  // namespace gs

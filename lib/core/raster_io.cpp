@@ -1,0 +1,197 @@
+#include "core/raster_io.h"
+
+#include <cmath>
+#include <filesystem>
+#include <mutex>
+#include <vector>
+
+#include <cpl_conv.h>
+#include <cpl_error.h>
+#include <gdal_priv.h>
+#include <ogr_spatialref.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/error.h"
+#include "core/output.h"
+
+namespace gs {
+namespace {
+
+bool has_extension(const std::string& path, std::initializer_list<const char*> exts) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (const char* e : exts)
+    if (ext == e) return true;
+  return false;
+}
+
+void init_gdal() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    GDALAllRegister();
+    CPLSetErrorHandler(CPLQuietErrorHandler);  // errors are reported by us, once
+  });
+}
+
+std::string gdal_message(const std::string& fallback) {
+  std::string msg = CPLGetLastErrorMsg();
+  CPLErrorReset();
+  return msg.empty() ? fallback : msg;
+}
+
+void check_size(const std::string& path, long long cols, long long rows, size_t max_cells) {
+  if (cols <= 0 || rows <= 0) throw Error(path, "raster has no cells");
+  if (static_cast<unsigned long long>(cols) * static_cast<unsigned long long>(rows) > max_cells)
+    throw Error(path, std::to_string(cols) + " x " + std::to_string(rows) +
+                          " cells exceed the limit of " + std::to_string(max_cells) + " cells");
+}
+
+void require_file(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) throw Error(path, "no such file");
+}
+
+cv::Mat read_with_opencv(const std::string& path, int flags, size_t max_cells) {
+  require_file(path);
+  cv::Mat image;
+  try {
+    image = cv::imread(path, flags);
+  } catch (const cv::Exception& e) {
+    throw Error(path, "cannot decode image");
+  }
+  if (image.empty()) throw Error(path, "cannot decode image (corrupt or not a PNG)");
+  check_size(path, image.cols, image.rows, max_cells);
+  return image;
+}
+
+struct GdalHandle {
+  GDALDataset* ds = nullptr;
+  ~GdalHandle() {
+    if (ds) GDALClose(ds);
+  }
+};
+
+}  // namespace
+
+Grid<float> read_height_raster(const std::string& path, RasterInfo* info, size_t max_cells) {
+  RasterInfo local;
+  RasterInfo& meta = info ? *info : local;
+  if (has_extension(path, {".png"})) {
+    cv::Mat image = read_with_opencv(path, cv::IMREAD_ANYDEPTH | cv::IMREAD_GRAYSCALE, max_cells);
+    if (image.depth() != CV_8U && image.depth() != CV_16U)
+      throw Error(path, "PNG must be 8 or 16 bits per sample");
+    Grid<float> grid(image.cols, image.rows);
+    for (int r = 0; r < image.rows; ++r)
+      for (int c = 0; c < image.cols; ++c)
+        grid.at(c, r) = image.depth() == CV_8U ? image.at<uint8_t>(r, c) : image.at<uint16_t>(r, c);
+    meta = RasterInfo{image.cols, image.rows, 1, false, {}};
+    return grid;
+  }
+  require_file(path);
+  init_gdal();
+  GdalHandle h;
+  h.ds = static_cast<GDALDataset*>(GDALOpen(path.c_str(), GA_ReadOnly));
+  if (!h.ds) throw Error(path, "cannot read raster: " + gdal_message("unknown format"));
+  int cols = h.ds->GetRasterXSize(), rows = h.ds->GetRasterYSize();
+  check_size(path, cols, rows, max_cells);
+  if (h.ds->GetRasterCount() < 1) throw Error(path, "raster has no bands");
+  meta.cols = cols;
+  meta.rows = rows;
+  meta.bands = h.ds->GetRasterCount();
+  double gt[6];
+  if (h.ds->GetGeoTransform(gt) == CE_None) {
+    if (gt[2] != 0 || gt[4] != 0) throw Error(path, "rotated rasters are not supported");
+    if (!(gt[1] > 0) || std::fabs(std::fabs(gt[5]) - gt[1]) > 1e-9 * gt[1])
+      throw Error(path, "cells must be square with a positive size");
+    if (gt[5] > 0) throw Error(path, "south-up rasters are not supported");
+    meta.has_geotransform = true;
+    meta.geo.origin_x = gt[0];
+    meta.geo.origin_y = gt[3];
+    meta.geo.resolution = gt[1];
+    if (const OGRSpatialReference* srs = h.ds->GetSpatialRef()) {
+      const char* code = srs->GetAuthorityCode(nullptr);
+      const char* name = srs->GetAuthorityName(nullptr);
+      if (code && name) meta.geo.crs = std::string(name) + ":" + code;
+    }
+  }
+  CPLErrorReset();
+  Grid<float> grid(cols, rows);
+  GDALRasterBand* band = h.ds->GetRasterBand(1);
+  if (band->RasterIO(GF_Read, 0, 0, cols, rows, grid.data.data(), cols, rows, GDT_Float32, 0, 0) !=
+      CE_None)
+    throw Error(path, "cannot read raster data: " + gdal_message("truncated or corrupt"));
+  return grid;
+}
+
+cv::Mat read_rgb_raster(const std::string& path, size_t max_cells) {
+  if (has_extension(path, {".png"})) {
+    cv::Mat bgr = read_with_opencv(path, cv::IMREAD_COLOR, max_cells);
+    cv::Mat rgb;
+    cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+    return rgb;
+  }
+  require_file(path);
+  init_gdal();
+  GdalHandle h;
+  h.ds = static_cast<GDALDataset*>(GDALOpen(path.c_str(), GA_ReadOnly));
+  if (!h.ds) throw Error(path, "cannot read raster: " + gdal_message("unknown format"));
+  int cols = h.ds->GetRasterXSize(), rows = h.ds->GetRasterYSize();
+  check_size(path, cols, rows, max_cells);
+  int bands = h.ds->GetRasterCount();
+  if (bands < 1) throw Error(path, "raster has no bands");
+  cv::Mat rgb(rows, cols, CV_8UC3);
+  std::vector<uint8_t> plane(static_cast<size_t>(cols) * rows);
+  for (int b = 0; b < 3; ++b) {
+    GDALRasterBand* band = h.ds->GetRasterBand(std::min(b + 1, bands));
+    if (band->RasterIO(GF_Read, 0, 0, cols, rows, plane.data(), cols, rows, GDT_Byte, 0, 0) != CE_None)
+      throw Error(path, "cannot read raster data: " + gdal_message("truncated or corrupt"));
+    for (int r = 0; r < rows; ++r)
+      for (int c = 0; c < cols; ++c) rgb.at<cv::Vec3b>(r, c)[b] = plane[static_cast<size_t>(r) * cols + c];
+  }
+  return rgb;
+}
+
+namespace {
+
+template <class T>
+void write_geotiff(const std::string& path, const Grid<T>& grid, const GeoTransform& geo, GDALDataType type) {
+  init_gdal();
+  AtomicFile file(path);
+  GDALDriver* driver = GetGDALDriverManager()->GetDriverByName("GTiff");
+  if (!driver) throw Error(path, "GDAL has no GeoTIFF driver");
+  char** options = nullptr;
+  options = CSLSetNameValue(options, "COMPRESS", "DEFLATE");
+  GDALDataset* ds = driver->Create(file.temporary().c_str(), grid.cols, grid.rows, 1, type, options);
+  CSLDestroy(options);
+  if (!ds) throw Error(path, "cannot create: " + gdal_message("GDAL failed"));
+  double gt[6] = {geo.origin_x, geo.resolution, 0, geo.origin_y, 0, -geo.resolution};
+  ds->SetGeoTransform(gt);
+  if (!geo.crs.empty()) {
+    OGRSpatialReference srs;
+    if (srs.SetFromUserInput(geo.crs.c_str()) == OGRERR_NONE) ds->SetSpatialRef(&srs);
+  }
+  CPLErr err = ds->GetRasterBand(1)->RasterIO(GF_Write, 0, 0, grid.cols, grid.rows,
+                                              const_cast<T*>(grid.data.data()), grid.cols, grid.rows,
+                                              type, 0, 0);
+  GDALClose(ds);
+  if (err != CE_None) throw Error(path, "cannot write: " + gdal_message("GDAL failed"));
+  file.commit();
+}
+
+}  // namespace
+
+void write_geotiff_u8(const std::string& path, const Grid<uint8_t>& grid, const GeoTransform& geo) {
+  write_geotiff(path, grid, geo, GDT_Byte);
+}
+
+void write_geotiff_u16(const std::string& path, const Grid<uint16_t>& grid, const GeoTransform& geo) {
+  write_geotiff(path, grid, geo, GDT_UInt16);
+}
+
+void write_png(const std::string& path, const cv::Mat& image) {
+  std::vector<uchar> bytes;
+  if (!cv::imencode(".png", image, bytes)) throw Error(path, "cannot encode PNG");
+  write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+}
+
+}  // namespace gs

@@ -1,0 +1,40 @@
+// gs-assign: poses per step → which UAV flies to which pose (Hungarian method on travel time).
+#include "assign/assign.h"
+#include "core/cli.h"
+#include "core/formats_io.h"
+#include "core/map_io.h"
+#include "core/output.h"
+#include "core/terrain.h"
+
+int main(int argc, char** argv) {
+  struct {
+    std::string input, map, output;
+    gs::MissionOptions mission;
+  } opt;
+  const std::vector<std::string> keys = {"max_speed", "max_acceleration", "clearance"};
+  return gs::run_tool(
+      argc, argv,
+      {"gs-assign", "Assign UAVs to the poses of each step, minimising total travel time (Hungarian "
+                    "method), and time the synchronised plan.",
+       "gs-assign poses.json --map maps/corridor/map.json -o plan.json"},
+      [&](CLI::App& app) {
+        app.add_option("poses", opt.input, "UAV poses per step (gs-poses/1)")->required();
+        app.add_option("--map", opt.map, "Map description (gs-map/1): terrain for the clearance")->required();
+        gs::add_output_option(app, opt.output, "Team plan (gs-plan/1)");
+        gs::add_mission_options(app, opt.mission, keys);
+      },
+      [&](gs::ToolContext& ctx) {
+        gs::PoseSet poses = gs::read_poses_file(opt.input);
+        gs::LoadedMap map = gs::load_map(opt.map);
+        gs::Mission mission = gs::resolve_mission(opt.mission, &map.spec);
+        gs::Plan plan = gs::assign::assign_plan(poses, map.terrain, mission);
+        std::vector<gs::InputRef> inputs = {gs::input_ref(opt.input)};
+        inputs.insert(inputs.end(), map.inputs.begin(), map.inputs.end());
+        for (const auto& f : gs::mission_sources(opt.mission, &map.spec)) inputs.push_back(gs::input_ref(f));
+        gs::Json doc = gs::make_document("plan", ctx.tool(), gs::mission_to_json(mission, keys), inputs);
+        gs::append_body(doc, gs::plan_body(plan));
+        gs::write_file_atomically(opt.output, gs::dump_json(doc));
+        ctx.log(std::to_string(plan.team_size) + " UAVs, planned mission time " +
+                std::to_string(plan.planned_mission_time) + " s");
+      });
+}

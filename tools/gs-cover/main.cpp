@@ -1,0 +1,48 @@
+// gs-cover: sweep lines + elevation → UAV poses whose 2.5D detection sets cover every line.
+#include "core/cli.h"
+#include "core/formats_io.h"
+#include "core/map_io.h"
+#include "core/output.h"
+#include "core/raster_io.h"
+#include "core/terrain.h"
+#include "cover/cover.h"
+
+int main(int argc, char** argv) {
+  struct {
+    std::string input, map, output, coverage;
+    int threads = 0;
+    gs::MissionOptions mission;
+  } opt;
+  const std::vector<std::string> keys = {"flight_height", "sensor_range", "target_height"};
+  return gs::run_tool(
+      argc, argv,
+      {"gs-cover", "Place UAV poses so that at every step their detection sets cover every sweep line.",
+       "gs-cover sweep.json --map maps/corridor/map.json -o poses.json --coverage coverage.tif"},
+      [&](CLI::App& app) {
+        app.add_option("sweep", opt.input, "Sweep schedule (gs-sweep/1)")->required();
+        app.add_option("--map", opt.map, "Map description (gs-map/1)")->required();
+        gs::add_output_option(app, opt.output, "UAV poses per step (gs-poses/1)");
+        app.add_option("--coverage", opt.coverage,
+                       "Also write a GeoTIFF counting how many poses see each cell over the mission");
+        app.add_option("--threads", opt.threads, "Worker threads (0: one per core)")->check(CLI::NonNegativeNumber);
+        gs::add_mission_options(app, opt.mission, keys);
+      },
+      [&](gs::ToolContext& ctx) {
+        gs::SweepPlan sweep = gs::read_sweep_file(opt.input);
+        gs::LoadedMap map = gs::load_map(opt.map);
+        gs::Mission mission = gs::resolve_mission(opt.mission, &map.spec);
+        gs::cover::CoverOptions options;
+        options.threads = opt.threads;
+        gs::PoseSet poses = gs::cover::cover_sweep(map.terrain, sweep, mission, options);
+        std::vector<gs::InputRef> inputs = {gs::input_ref(opt.input)};
+        inputs.insert(inputs.end(), map.inputs.begin(), map.inputs.end());
+        for (const auto& f : gs::mission_sources(opt.mission, &map.spec)) inputs.push_back(gs::input_ref(f));
+        gs::Json doc = gs::make_document("poses", ctx.tool(), gs::mission_to_json(mission, keys), inputs);
+        gs::append_body(doc, gs::poses_body(poses));
+        if (!opt.coverage.empty())
+          gs::write_geotiff_u16(opt.coverage, gs::cover::coverage_counts(map.terrain, poses, mission), map.terrain.geo);
+        gs::write_file_atomically(opt.output, gs::dump_json(doc));
+        ctx.log("team size " + std::to_string(poses.team_size) + " over " + std::to_string(poses.steps.size()) +
+                " steps");
+      });
+}
