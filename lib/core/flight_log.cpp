@@ -50,12 +50,17 @@ std::vector<FlightSample> parse_flight_log(std::istream& in, const std::string& 
   if (!line.empty() && line.back() == '\r') line.pop_back();
   if (line != kFlightLogHeader) throw Error(name, "line 1: expected the header " + std::string(kFlightLogHeader));
   std::vector<FlightSample> samples;
-  size_t number = 1;
+  size_t number = 1, blank = 0;
   while (std::getline(in, line)) {
     ++number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
+    if (line.empty()) {
+      if (blank == 0) blank = number;
+      continue;
+    }
     const std::string where = name + ": line " + std::to_string(number);
+    // Blank lines may end a file, but one inside the data means rows were lost or merged.
+    if (blank != 0) throw Error(name + ": line " + std::to_string(blank), "blank line inside the data");
     std::vector<std::string> fields;
     size_t start = 0;
     while (true) {
@@ -67,12 +72,14 @@ std::vector<FlightSample> parse_flight_log(std::istream& in, const std::string& 
     if (fields.size() != 13)
       throw Error(where, "expected 13 fields, found " + std::to_string(fields.size()));
     double v[13];
-    for (int i = 0; i < 13; ++i) v[i] = parse_number(fields[i], where, columns[i]);
+    for (int i = 0; i < 12; ++i) v[i] = parse_number(fields[i], where, columns[i]);
+    if (fields[12] != "0" && fields[12] != "1")
+      throw Error(where, "column waiting: \"" + fields[12] + "\" is not 0 or 1");
+    v[12] = fields[12] == "1" ? 1 : 0;
     FlightSample s;
     s.t = v[0];
     if (v[1] < 0 || v[1] != std::floor(v[1]) || v[1] > 1e6) throw Error(where, "column uav: not a UAV index");
     if (v[2] < 0 || v[2] != std::floor(v[2]) || v[2] > 1e9) throw Error(where, "column step: not a step index");
-    if (v[12] != 0 && v[12] != 1) throw Error(where, "column waiting: must be 0 or 1");
     s.uav = static_cast<int>(v[1]);
     s.step = static_cast<int>(v[2]);
     s.position = {v[3], v[4], v[5]};

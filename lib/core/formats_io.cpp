@@ -221,10 +221,16 @@ Json plan_body(const Plan& p) {
     for (const auto& w : u.waypoints) waypoints.push_back(to_json(w));
     uavs.push_back({{"waypoints", waypoints}, {"planned_arrival", u.planned_arrival}, {"pose", u.pose}});
   }
-  return {{"team_size", p.team_size},
-          {"planned_mission_time", p.planned_mission_time},
-          {"planned_total_distance", p.planned_total_distance},
-          {"uavs", uavs}};
+  Json body = {{"team_size", p.team_size},
+               {"planned_mission_time", p.planned_mission_time},
+               {"planned_total_distance", p.planned_total_distance}};
+  if (!p.launch.empty()) {
+    Json launch = Json::array();
+    for (const auto& l : p.launch) launch.push_back(to_json(l));
+    body["launch"] = launch;
+  }
+  body["uavs"] = uavs;
+  return body;
 }
 
 Plan read_plan_body(const JsonView& root) {
@@ -232,6 +238,11 @@ Plan read_plan_body(const JsonView& root) {
   p.team_size = static_cast<int>(root["team_size"].integer_in(1, 1 << 20));
   p.planned_mission_time = root["planned_mission_time"].non_negative();
   p.planned_total_distance = root["planned_total_distance"].non_negative();
+  if (auto launch = root.optional("launch")) {
+    p.launch = read_array<Point3>(*launch, [](const JsonView& v) { return v.point3(); });
+    if (p.launch.size() != static_cast<size_t>(p.team_size))
+      launch->fail("must have team_size (" + std::to_string(p.team_size) + ") entries");
+  }
   auto uavs = root["uavs"];
   if (uavs.array_size() != static_cast<size_t>(p.team_size))
     uavs.fail("must have team_size (" + std::to_string(p.team_size) + ") entries");
@@ -264,7 +275,8 @@ Json flight_body(const FlightSummary& f) {
   return {{"team_size", f.uavs.size()},
           {"mission_time", f.mission_time},
           {"min_terrain_clearance", f.min_terrain_clearance},
-          {"min_separation", f.min_separation},
+          // One UAV has no one to keep apart from: null rather than infinity, which JSON lacks.
+          {"min_separation", std::isfinite(f.min_separation) ? Json(f.min_separation) : Json(nullptr)},
           {"uavs", uavs}};
 }
 
@@ -312,7 +324,7 @@ PoseSet read_poses_file(const std::string& path) {
 }
 Plan read_plan_file(const std::string& path) {
   return read_file_of_kind(path, "plan", [](const JsonView& r) {
-    r.only_keys({GS_ENVELOPE_KEYS, "team_size", "planned_mission_time", "planned_total_distance", "uavs", "stats"});
+    r.only_keys({GS_ENVELOPE_KEYS, "team_size", "planned_mission_time", "planned_total_distance", "launch", "uavs", "stats"});
     return read_plan_body(r);
   });
 }

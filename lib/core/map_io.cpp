@@ -132,6 +132,22 @@ std::vector<std::filesystem::path> mission_sources(const MissionOptions& options
   return files;
 }
 
+const std::vector<std::string>& stage_parameter_keys(const std::string& stage) {
+  static const std::map<std::string, std::vector<std::string>> table = {
+      {"polygonize", {"alpha"}},
+      {"simplify", {"epsilon", "min_hole_area"}},
+      {"sweep", {"sensor_range", "line_step"}},
+      {"cover", {"flight_height", "sensor_range", "target_height"}},
+      {"assign", {"max_speed", "max_acceleration", "clearance"}},
+      {"fly", {"max_speed", "max_acceleration", "clearance"}},
+      {"verify", {"flight_height", "sensor_range", "target_height"}},
+      {"render", {"flight_height", "sensor_range", "target_height"}},
+  };
+  auto it = table.find(stage);
+  if (it == table.end()) throw UsageError("unknown stage \"" + stage + "\"");
+  return it->second;
+}
+
 Json mission_to_json(const Mission& m, const std::vector<std::string>& keys) {
   Json j = Json::object();
   for (const auto& p : mission_parameters())

@@ -35,6 +35,10 @@ struct MissionOptions {
 void add_mission_options(CLI::App& app, MissionOptions& options, const std::vector<std::string>& keys);
 Mission resolve_mission(const MissionOptions& options, const MapSpec* map);
 
+// The mission parameters each stage reads: "polygonize", "simplify", "sweep", "cover", "assign",
+// "fly", "verify", "render". The one list tools and Makefile.pipeline (through gs-params) use.
+const std::vector<std::string>& stage_parameter_keys(const std::string& stage);
+
 Json mission_to_json(const Mission& m, const std::vector<std::string>& keys);
 // The files a resolved mission came from, for an output's "inputs".
 std::vector<std::filesystem::path> mission_sources(const MissionOptions& options, const MapSpec* map);

@@ -180,4 +180,13 @@ LoadedMap load_map(const std::filesystem::path& map_json, size_t max_cells) {
   return m;
 }
 
+std::vector<InputRef> collect_inputs(const std::vector<std::string>& files, const LoadedMap* map,
+                                     const MissionOptions& mission) {
+  std::vector<InputRef> inputs;
+  for (const auto& f : files) inputs.push_back(input_ref(f));
+  if (map) inputs.insert(inputs.end(), map->inputs.begin(), map->inputs.end());
+  for (const auto& f : mission_sources(mission, map ? &map->spec : nullptr)) inputs.push_back(input_ref(f));
+  return inputs;
+}
+
 }  // namespace gs

@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/document.h"
+#include "core/map_io.h"
 #include "core/mission.h"
 #include "core/raster.h"
 
@@ -29,5 +30,10 @@ struct LoadedMap {
 
 // Reads map.json, its rasters, classifies and finds E. Throws gs::Error on any bad input.
 LoadedMap load_map(const std::filesystem::path& map_json, size_t max_cells = 0 /* 0: default */);
+
+// What an output lists as its "inputs": the given files, then the map's files, then the mission
+// files the parameters came from.
+std::vector<InputRef> collect_inputs(const std::vector<std::string>& files, const LoadedMap* map,
+                                     const MissionOptions& mission);
 
 }  // namespace gs

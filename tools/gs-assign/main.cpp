@@ -11,7 +11,7 @@ int main(int argc, char** argv) {
     std::string input, map, output;
     gs::MissionOptions mission;
   } opt;
-  const std::vector<std::string> keys = {"max_speed", "max_acceleration", "clearance"};
+  const std::vector<std::string>& keys = gs::stage_parameter_keys("assign");
   return gs::run_tool(
       argc, argv,
       {"gs-assign", "Assign UAVs to the poses of each step, minimising total travel time (Hungarian "
@@ -28,9 +28,7 @@ int main(int argc, char** argv) {
         gs::LoadedMap map = gs::load_map(opt.map);
         gs::Mission mission = gs::resolve_mission(opt.mission, &map.spec);
         gs::Plan plan = gs::assign::assign_plan(poses, map.terrain, mission);
-        std::vector<gs::InputRef> inputs = {gs::input_ref(opt.input)};
-        inputs.insert(inputs.end(), map.inputs.begin(), map.inputs.end());
-        for (const auto& f : gs::mission_sources(opt.mission, &map.spec)) inputs.push_back(gs::input_ref(f));
+        std::vector<gs::InputRef> inputs = gs::collect_inputs({opt.input}, &map, opt.mission);
         gs::Json doc = gs::make_document("plan", ctx.tool(), gs::mission_to_json(mission, keys), inputs);
         gs::append_body(doc, gs::plan_body(plan));
         gs::write_file_atomically(opt.output, gs::dump_json(doc));

@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
     int threads = 0;
     gs::MissionOptions mission;
   } opt;
-  const std::vector<std::string> keys = {"flight_height", "sensor_range", "target_height"};
+  const std::vector<std::string>& keys = gs::stage_parameter_keys("cover");
   return gs::run_tool(
       argc, argv,
       {"gs-cover", "Place UAV poses so that at every step their detection sets cover every sweep line.",
@@ -34,9 +34,7 @@ int main(int argc, char** argv) {
         gs::cover::CoverOptions options;
         options.threads = opt.threads;
         gs::PoseSet poses = gs::cover::cover_sweep(map.terrain, sweep, mission, options);
-        std::vector<gs::InputRef> inputs = {gs::input_ref(opt.input)};
-        inputs.insert(inputs.end(), map.inputs.begin(), map.inputs.end());
-        for (const auto& f : gs::mission_sources(opt.mission, &map.spec)) inputs.push_back(gs::input_ref(f));
+        std::vector<gs::InputRef> inputs = gs::collect_inputs({opt.input}, &map, opt.mission);
         gs::Json doc = gs::make_document("poses", ctx.tool(), gs::mission_to_json(mission, keys), inputs);
         gs::append_body(doc, gs::poses_body(poses));
         if (!opt.coverage.empty())

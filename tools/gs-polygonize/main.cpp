@@ -12,7 +12,7 @@ int main(int argc, char** argv) {
     std::string map, output, free_space;
     gs::MissionOptions mission;
   } opt;
-  const std::vector<std::string> keys = {"alpha"};
+  const std::vector<std::string>& keys = gs::stage_parameter_keys("polygonize");
   return gs::run_tool(
       argc, argv,
       {"gs-polygonize", "Classify an elevation map, find the free space reachable from the start and "
@@ -32,8 +32,7 @@ int main(int argc, char** argv) {
         gs::polygonize::PolygonizeStats stats;
         gs::PolygonWithHoles polygon =
             gs::polygonize::polygonize(map.terrain.reachable, map.terrain.geo, mission.alpha, &stats);
-        std::vector<gs::InputRef> inputs = map.inputs;
-        for (const auto& f : gs::mission_sources(opt.mission, &map.spec)) inputs.push_back(gs::input_ref(f));
+        std::vector<gs::InputRef> inputs = gs::collect_inputs({}, &map, opt.mission);
         gs::Json params = gs::mission_to_json(mission, keys);
         params["map"] = map.spec.name;
         params["resolution"] = map.terrain.geo.resolution;

@@ -3,6 +3,7 @@
 #include "core/formats_io.h"
 #include "core/map_io.h"
 #include "core/output.h"
+#include "core/terrain.h"
 #include "simplify/simplify.h"
 
 int main(int argc, char** argv) {
@@ -10,7 +11,7 @@ int main(int argc, char** argv) {
     std::string input, output;
     gs::MissionOptions mission;
   } opt;
-  const std::vector<std::string> keys = {"epsilon", "min_hole_area"};
+  const std::vector<std::string>& keys = gs::stage_parameter_keys("simplify");
   return gs::run_tool(
       argc, argv,
       {"gs-simplify", "Simplify a polygon with holes (Douglas-Peucker, topology kept), drop small holes "
@@ -30,8 +31,7 @@ int main(int argc, char** argv) {
         gs::simplify::SimplifyStats stats;
         gs::SimplePolygon simple = gs::simplify::simplify(polygon, mission.epsilon * resolution,
                                                           mission.min_hole_area * resolution * resolution, &stats);
-        std::vector<gs::InputRef> inputs = {gs::input_ref(opt.input)};
-        for (const auto& f : gs::mission_sources(opt.mission, nullptr)) inputs.push_back(gs::input_ref(f));
+        std::vector<gs::InputRef> inputs = gs::collect_inputs({opt.input}, nullptr, opt.mission);
         gs::Json params = gs::mission_to_json(mission, keys);
         params["resolution"] = resolution;
         params["crs"] = root["parameters"].has("crs") ? root["parameters"]["crs"].string() : "";

@@ -4,6 +4,7 @@
 #include "core/formats_io.h"
 #include "core/map_io.h"
 #include "core/output.h"
+#include "core/terrain.h"
 #include "sweep/sweep.h"
 
 namespace {
@@ -27,7 +28,7 @@ int main(int argc, char** argv) {
     size_t exact_max_edges = 20;
     gs::MissionOptions mission;
   } opt;
-  const std::vector<std::string> keys = {"sensor_range", "line_step"};
+  const std::vector<std::string>& keys = gs::stage_parameter_keys("sweep");
   return gs::run_tool(
       argc, argv,
       {"gs-sweep", "Find the order of sweep-line splits of least UAV cost in a bridged polygon and "
@@ -56,12 +57,12 @@ int main(int argc, char** argv) {
         options.sensor_range = mission.sensor_range;
         options.delta = mission.delta();
         options.exact_max_edges = opt.exact_max_edges;
-        std::vector<gs::InputRef> inputs = {gs::input_ref(opt.input)};
+        std::vector<std::string> files = {opt.input};
         if (!opt.order_file.empty()) {
           read_given_order(opt.order_file, options);
-          inputs.push_back(gs::input_ref(opt.order_file));
+          files.push_back(opt.order_file);
         }
-        for (const auto& f : gs::mission_sources(opt.mission, nullptr)) inputs.push_back(gs::input_ref(f));
+        std::vector<gs::InputRef> inputs = gs::collect_inputs(files, nullptr, opt.mission);
         gs::SweepPlan plan = gs::sweep::plan_sweep(simple.bridged, options);
         gs::Json params = gs::mission_to_json(mission, keys);
         params["method"] = opt.method;

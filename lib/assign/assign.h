@@ -1,0 +1,37 @@
+#pragma once
+// gs-assign: which UAV flies to which pose, step by step (DESIGN §6). See docs/flight.md.
+#include <Eigen/Core>
+#include <vector>
+
+#include "assign/hungarian.h"
+#include "core/formats.h"
+#include "core/mission.h"
+#include "core/motion.h"
+#include "core/raster.h"
+
+namespace gs::assign {
+
+struct AssignOptions {
+  // Where the UAVs are at mission start, one per UAV of the team (size must equal the team size).
+  // Empty (the default): UAV i starts at pose i of the first step, and the UAVs beyond that step's
+  // pose count start at its first pose (they hold there until a later step needs them). With
+  // explicit launch positions the first step is assigned like every other step and the positions
+  // are recorded in Plan::launch.
+  std::vector<Point3> launch;
+};
+
+// Travel times (seconds) from each position to each pose under the shared motion model
+// (core/motion.h): rows = positions, columns = poses.
+Eigen::MatrixXd travel_time_matrix(const std::vector<Point3>& from, const std::vector<Pose>& to,
+                                   const Terrain25D& terrain, const MotionLimits& limits);
+
+// Assigns the team to the poses of every step. Team size n = max over steps of |P(t)|. Between
+// steps t and t+1 the UAVs are matched to P(t+1) by minimum total travel time (hungarian(), n × |P|
+// rectangular; a UAV left without a pose holds where it is and gets pose index -1). Execution is
+// synchronised: step t+1 starts when every UAV has reached its step-t waypoint, so the planned
+// arrival at step t+1 is that start plus the UAV's travel time. Throws gs::Error on an empty pose
+// set, a team_size that contradicts the steps, wrong launch count, or invalid motion limits.
+Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission& mission,
+                 const AssignOptions& options = {});
+
+}  // namespace gs::assign

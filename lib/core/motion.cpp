@@ -1,0 +1,200 @@
+#include "core/motion.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "core/error.h"
+
+namespace gs {
+
+namespace {
+
+bool finite_positive(double v) { return std::isfinite(v) && v > 0; }
+
+}  // namespace
+
+TrapezoidProfile trapezoid(double distance, double max_speed, double max_acceleration) {
+  if (!finite_positive(max_speed))
+    throw Error("motion", "max_speed must be positive and finite, got " + std::to_string(max_speed));
+  if (!finite_positive(max_acceleration))
+    throw Error("motion", "max_acceleration must be positive and finite, got " +
+                              std::to_string(max_acceleration));
+  if (!(std::isfinite(distance) && distance >= 0))
+    throw Error("motion", "distance must be finite and non-negative, got " + std::to_string(distance));
+  TrapezoidProfile p;
+  p.distance = distance;
+  p.max_speed = max_speed;
+  p.max_acceleration = max_acceleration;
+  if (distance == 0) return p;
+  // Distance needed to reach max_speed and stop again: v²/a.
+  if (distance >= max_speed * max_speed / max_acceleration) {
+    p.peak_speed = max_speed;
+    p.accel_time = max_speed / max_acceleration;
+    p.cruise_time = (distance - max_speed * max_speed / max_acceleration) / max_speed;
+  } else {
+    p.peak_speed = std::sqrt(distance * max_acceleration);
+    p.accel_time = p.peak_speed / max_acceleration;
+    p.cruise_time = 0;
+  }
+  return p;
+}
+
+double TrapezoidProfile::position(double t) const {
+  const double total = duration();
+  if (t <= 0 || total == 0) return t <= 0 ? 0 : distance;
+  if (t >= total) return distance;
+  const double a = max_acceleration;
+  if (t < accel_time) return 0.5 * a * t * t;
+  if (t < accel_time + cruise_time) return 0.5 * a * accel_time * accel_time + peak_speed * (t - accel_time);
+  const double rest = total - t;
+  return distance - 0.5 * a * rest * rest;
+}
+
+double TrapezoidProfile::speed(double t) const {
+  const double total = duration();
+  if (t <= 0 || t >= total) return 0;
+  if (t < accel_time) return max_acceleration * t;
+  if (t < accel_time + cruise_time) return peak_speed;
+  return max_acceleration * (total - t);
+}
+
+double TrapezoidProfile::acceleration(double t) const {
+  const double total = duration();
+  if (t < 0 || t >= total) return 0;
+  if (t < accel_time) return max_acceleration;
+  if (t < accel_time + cruise_time) return 0;
+  return -max_acceleration;
+}
+
+double terrain_height_at(const Terrain25D& terrain, double x, double y) {
+  const auto& h = terrain.height;
+  if (h.cols <= 0 || h.rows <= 0) return 0;
+  Cell c = terrain.geo.cell_of(x, y);
+  c.col = std::clamp(c.col, 0, h.cols - 1);
+  c.row = std::clamp(c.row, 0, h.rows - 1);
+  return h[c];
+}
+
+double max_terrain_along(const Terrain25D& terrain, const Point2& a, const Point2& b) {
+  return max_terrain_along(terrain, a.x(), a.y(), b.x(), b.y());
+}
+
+double max_terrain_along(const Terrain25D& terrain, double ax, double ay, double bx, double by) {
+  const auto& h = terrain.height;
+  if (h.cols <= 0 || h.rows <= 0) return 0;
+  const auto& g = terrain.geo;
+  // Continuous grid coordinates: u grows with columns (east), w with rows (south).
+  const double u0 = (ax - g.origin_x) / g.resolution, w0 = (g.origin_y - ay) / g.resolution;
+  const double u1 = (bx - g.origin_x) / g.resolution, w1 = (g.origin_y - by) / g.resolution;
+  double best = -std::numeric_limits<double>::infinity();
+  auto visit = [&](long long col, long long row) {
+    const int c = static_cast<int>(std::clamp<long long>(col, 0, h.cols - 1));
+    const int r = static_cast<int>(std::clamp<long long>(row, 0, h.rows - 1));
+    const double v = h.at(c, r);
+    if (v > best) best = v;  // NaN (no data) never wins
+  };
+  long long col = static_cast<long long>(std::floor(u0)), row = static_cast<long long>(std::floor(w0));
+  const long long col_end = static_cast<long long>(std::floor(u1));
+  const long long row_end = static_cast<long long>(std::floor(w1));
+  const double du = u1 - u0, dw = w1 - w0;
+  const int step_c = du > 0 ? 1 : (du < 0 ? -1 : 0);
+  const int step_r = dw > 0 ? 1 : (dw < 0 ? -1 : 0);
+  const double inf = std::numeric_limits<double>::infinity();
+  // Parameter (0..1 along the segment) of the next column / row boundary, and the step between.
+  const double dt_c = step_c != 0 ? 1.0 / std::abs(du) : inf;
+  const double dt_r = step_r != 0 ? 1.0 / std::abs(dw) : inf;
+  double next_c = step_c > 0 ? (std::floor(u0) + 1 - u0) * dt_c
+                  : step_c < 0 ? (u0 - std::floor(u0)) * dt_c
+                               : inf;
+  double next_r = step_r > 0 ? (std::floor(w0) + 1 - w0) * dt_r
+                  : step_r < 0 ? (w0 - std::floor(w0)) * dt_r
+                               : inf;
+  visit(col, row);
+  // The number of boundary crossings is bounded; the guard protects against rounding.
+  long long budget = std::llabs(col_end - col) + std::llabs(row_end - row) + 2;
+  while ((col != col_end || row != row_end) && budget-- > 0) {
+    if (next_c < next_r) {
+      if (next_c > 1) break;
+      col += step_c;
+      next_c += dt_c;
+    } else if (next_r < next_c) {
+      if (next_r > 1) break;
+      row += step_r;
+      next_r += dt_r;
+    } else {  // through a corner: both neighbours touch the segment, count them
+      if (next_c > 1) break;
+      visit(col + step_c, row);
+      visit(col, row + step_r);
+      col += step_c;
+      row += step_r;
+      next_c += dt_c;
+      next_r += dt_r;
+    }
+    visit(col, row);
+  }
+  visit(col_end, row_end);
+  return best == -std::numeric_limits<double>::infinity() ? 0 : best;
+}
+
+MotionState Transfer::at(double t) const {
+  MotionState s;
+  const double t1 = climb.duration();
+  const double t2 = t1 + cruise.duration();
+  const double total = t2 + descend.duration();
+  if (t <= 0 && total > 0) {
+    s.position = {from.x, from.y, from.z};
+    return s;
+  }
+  if (t >= total) {
+    s.position = {to.x, to.y, to.z};
+    return s;
+  }
+  if (t < t1) {
+    s.position = {from.x, from.y, from.z + climb.position(t)};
+    s.velocity.z() = climb.speed(t);
+    s.acceleration.z() = climb.acceleration(t);
+    return s;
+  }
+  if (t < t2) {
+    const double tau = t - t1;
+    Eigen::Vector2d dir(to.x - from.x, to.y - from.y);
+    const double len = dir.norm();
+    if (len > 0) dir /= len;
+    const Eigen::Vector2d xy = Eigen::Vector2d(from.x, from.y) + dir * cruise.position(tau);
+    s.position = {xy.x(), xy.y(), cruise_z};
+    s.velocity.head<2>() = dir * cruise.speed(tau);
+    s.acceleration.head<2>() = dir * cruise.acceleration(tau);
+    return s;
+  }
+  const double tau = t - t2;
+  s.position = {to.x, to.y, cruise_z - descend.position(tau)};
+  s.velocity.z() = -descend.speed(tau);
+  s.acceleration.z() = -descend.acceleration(tau);
+  return s;
+}
+
+Transfer plan_transfer(const Point3& a, const Point3& b, const Terrain25D& terrain,
+                       const MotionLimits& limits) {
+  for (double v : {a.x, a.y, a.z, b.x, b.y, b.z})
+    if (!std::isfinite(v)) throw Error("motion", "transfer endpoint is not finite");
+  if (!(std::isfinite(limits.clearance) && limits.clearance >= 0))
+    throw Error("motion", "clearance must be finite and non-negative");
+  Transfer tr;
+  tr.from = a;
+  tr.to = b;
+  const double horizontal = std::hypot(b.x - a.x, b.y - a.y);
+  double cruise = std::max(a.z, b.z);
+  if (horizontal > 0) {
+    // The horizontal leg passes over every cell the segment touches, including both endpoints'.
+    cruise = std::max(cruise, max_terrain_along(terrain, a.x, a.y, b.x, b.y) + limits.clearance);
+  }
+  tr.cruise_z = cruise;
+  tr.climb = trapezoid(cruise - a.z, limits.max_speed, limits.max_acceleration);
+  tr.cruise = trapezoid(horizontal, limits.max_speed, limits.max_acceleration);
+  tr.descend = trapezoid(cruise - b.z, limits.max_speed, limits.max_acceleration);
+  return tr;
+}
+
+}  // namespace gs

@@ -1,0 +1,89 @@
+#pragma once
+// The UAV motion model shared by gs-assign (travel times) and gs-fly (reference trajectories), so
+// that what is planned is what the simulated controller is asked to follow. See docs/flight.md.
+//
+// A transfer from waypoint A to waypoint B flies three straight legs, each with a trapezoidal
+// speed profile that starts and ends at rest:
+//   1. climb vertically at A from z_A to the cruise altitude z_c,
+//   2. fly horizontally at z_c from (x_A, y_A) to (x_B, y_B),
+//   3. descend vertically at B from z_c to z_B,
+// with z_c = max(z_A, z_B, highest terrain under the horizontal leg + clearance). Legs of zero
+// length take no time. When the terrain is low enough the transfer is a single horizontal leg
+// followed or preceded by one vertical leg for the difference of z_A and z_B.
+#include <Eigen/Core>
+
+#include "core/geometry.h"
+#include "core/mission.h"
+#include "core/raster.h"
+
+namespace gs {
+
+// Motion along a straight line of length `distance` from rest to rest with |v| ≤ max_speed and
+// |a| ≤ max_acceleration, accelerating and braking as hard as allowed (a triangle when the line is
+// too short to reach max_speed).
+struct TrapezoidProfile {
+  double distance = 0;
+  double max_speed = 1;
+  double max_acceleration = 1;
+  double accel_time = 0;   // duration of the acceleration (and of the braking) phase
+  double cruise_time = 0;  // duration at peak_speed
+  double peak_speed = 0;
+
+  double duration() const { return 2 * accel_time + cruise_time; }
+  // Distance travelled, speed and signed acceleration at time t (clamped to [0, duration()]).
+  double position(double t) const;
+  double speed(double t) const;
+  double acceleration(double t) const;
+};
+
+// Throws gs::Error unless distance ≥ 0 and both limits are positive and finite.
+TrapezoidProfile trapezoid(double distance, double max_speed, double max_acceleration);
+inline double trapezoid_time(double distance, double max_speed, double max_acceleration) {
+  return trapezoid(distance, max_speed, max_acceleration).duration();
+}
+
+// Height of the terrain at world point (x, y): the height of the cell containing it, with points
+// outside the raster clamped to the nearest border cell. An empty raster has height 0.
+double terrain_height_at(const Terrain25D& terrain, double x, double y);
+// Highest terrain over every cell the segment a→b passes through (exact grid traversal, border
+// clamped as above; cells touched only at a corner count too).
+double max_terrain_along(const Terrain25D& terrain, const Point2& a, const Point2& b);
+double max_terrain_along(const Terrain25D& terrain, double ax, double ay, double bx, double by);
+
+// Reference state along a transfer.
+struct MotionState {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();
+};
+
+struct Transfer {
+  Point3 from, to;
+  double cruise_z = 0;
+  TrapezoidProfile climb, cruise, descend;  // the three legs; cruise is horizontal
+
+  double duration() const { return climb.duration() + cruise.duration() + descend.duration(); }
+  // Path length: climb + horizontal + descent, metres.
+  double distance() const { return climb.distance + cruise.distance + descend.distance; }
+  // State at time t since the start of the transfer; before 0 it is `from` at rest, after
+  // duration() it is `to` at rest.
+  MotionState at(double t) const;
+};
+
+struct MotionLimits {
+  double max_speed = 1;
+  double max_acceleration = 1;
+  double clearance = 1;
+  static MotionLimits of(const Mission& m) { return {m.max_speed, m.max_acceleration, m.clearance}; }
+};
+
+// Plans the transfer a→b over `terrain` (see the top of this file). Throws gs::Error on non-finite
+// input or invalid limits.
+Transfer plan_transfer(const Point3& a, const Point3& b, const Terrain25D& terrain,
+                       const MotionLimits& limits);
+inline Transfer plan_transfer(const Point3& a, const Point3& b, const Terrain25D& terrain,
+                              const Mission& mission) {
+  return plan_transfer(a, b, terrain, MotionLimits::of(mission));
+}
+
+}  // namespace gs

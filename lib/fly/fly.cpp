@@ -1,0 +1,227 @@
+#include "fly/fly.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
+
+#include "core/error.h"
+#include "core/motion.h"
+
+namespace gs::fly {
+
+namespace {
+
+Eigen::Vector3d vec(const Point3& p) { return {p.x, p.y, p.z}; }
+Point3 point(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", v);
+  return buf;
+}
+
+void validate(const Plan& plan, const FlyOptions& o) {
+  if (!(std::isfinite(o.physics_rate) && o.physics_rate >= 200))
+    throw Error("fly", "physics_rate must be at least 200 Hz, got " + num(o.physics_rate));
+  if (!(std::isfinite(o.log_rate) && o.log_rate > 0 && o.log_rate <= o.physics_rate))
+    throw Error("fly", "log_rate must be positive and at most physics_rate, got " + num(o.log_rate));
+  const double ratio = o.physics_rate / o.log_rate;
+  if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio)
+    throw Error("fly", "physics_rate must be an integer multiple of log_rate");
+  if (!(o.position_tolerance > 0 && o.speed_tolerance > 0))
+    throw Error("fly", "position and speed tolerances must be positive");
+  if (!(o.step_time_factor > 0 && o.step_time_margin >= 0 && o.divergence_distance > 0))
+    throw Error("fly", "step time limits and divergence distance must be positive");
+  const auto& q = o.quad;
+  if (!(q.mass > 0 && q.inertia.minCoeff() > 0 && q.arm_length > 0 && q.rotor_min_thrust >= 0 &&
+        q.rotor_max_thrust > q.rotor_min_thrust && q.yaw_moment_coefficient > 0 && q.gravity > 0))
+    throw Error("fly", "quadrotor parameters must be positive, with max thrust above min thrust");
+  if (4 * q.rotor_max_thrust <= q.mass * q.gravity)
+    throw Error("fly", "the rotors cannot lift the quadrotor (4 × max thrust ≤ weight)");
+  if (plan.team_size <= 0 || plan.uavs.size() != static_cast<size_t>(plan.team_size))
+    throw Error("plan", "team_size " + std::to_string(plan.team_size) + " but " +
+                            std::to_string(plan.uavs.size()) + " UAVs");
+  const size_t steps = plan.uavs.front().waypoints.size();
+  if (steps == 0) throw Error("plan", "no steps");
+  for (size_t i = 0; i < plan.uavs.size(); ++i) {
+    if (plan.uavs[i].waypoints.size() != steps)
+      throw Error("plan", "UAV " + std::to_string(i) + " has " +
+                              std::to_string(plan.uavs[i].waypoints.size()) + " waypoints, UAV 0 has " +
+                              std::to_string(steps));
+    for (const auto& w : plan.uavs[i].waypoints)
+      if (!(std::isfinite(w.x) && std::isfinite(w.y) && std::isfinite(w.z)))
+        throw Error("plan", "UAV " + std::to_string(i) + " has a non-finite waypoint");
+  }
+  if (!plan.launch.empty() && plan.launch.size() != plan.uavs.size())
+    throw Error("plan", "launch has " + std::to_string(plan.launch.size()) + " positions for " +
+                            std::to_string(plan.uavs.size()) + " UAVs");
+}
+
+struct Uav {
+  QuadState state;
+  Transfer transfer;
+  double transfer_start = 0;
+  bool reached = false;
+  double distance = 0;
+  double waiting = 0;
+};
+
+}  // namespace
+
+FlightResult fly_plan(const Plan& plan, const Terrain25D& terrain, const Mission& mission,
+                      const FlyOptions& opt) {
+  validate(plan, opt);
+  const size_t n = plan.uavs.size();
+  const size_t steps = plan.uavs.front().waypoints.size();
+  const MotionLimits limits = MotionLimits::of(mission);
+  const double dt = 1.0 / opt.physics_rate;
+  const long long log_every = std::llround(opt.physics_rate / opt.log_rate);
+  const QuadrotorModel model(opt.quad);
+
+  FlightResult result;
+  result.step_start.assign(steps, 0.0);
+  result.arrival.assign(n, std::vector<double>(steps, 0.0));
+  result.min_rotor_thrust = std::numeric_limits<double>::infinity();
+  result.max_rotor_thrust = -std::numeric_limits<double>::infinity();
+  result.samples.reserve(n * 1024);
+  double min_clearance = std::numeric_limits<double>::infinity();
+  double min_separation = std::numeric_limits<double>::infinity();  // squared until the end
+
+  std::vector<Uav> uavs(n);
+  std::vector<Eigen::Vector3d> positions(n);  // compact copy for the separation check
+  size_t step = 0;
+  double deadline = 0;
+  auto begin_step = [&](double t) {
+    double longest = 0;
+    for (size_t i = 0; i < n; ++i) {
+      const Point3 from = step == 0 ? (plan.launch.empty() ? plan.uavs[i].waypoints[0] : plan.launch[i])
+                                    : plan.uavs[i].waypoints[step - 1];
+      uavs[i].transfer = plan_transfer(from, plan.uavs[i].waypoints[step], terrain, limits);
+      uavs[i].transfer_start = t;
+      uavs[i].reached = false;
+      longest = std::max(longest, uavs[i].transfer.duration());
+    }
+    result.step_start[step] = t;
+    deadline = t + opt.step_time_factor * longest + opt.step_time_margin;
+  };
+  for (size_t i = 0; i < n; ++i)
+    uavs[i].state = hover_at(vec(plan.launch.empty() ? plan.uavs[i].waypoints[0] : plan.launch[i]));
+  begin_step(0.0);
+
+  auto log = [&](double t, bool finished) {
+    for (size_t i = 0; i < n; ++i) {
+      const auto& s = uavs[i].state;
+      FlightSample f;
+      f.t = t;
+      f.uav = static_cast<int>(i);
+      f.step = static_cast<int>(step);
+      f.position = point(s.position);
+      f.velocity = point(s.velocity);
+      const Eigen::Vector3d rpy = euler_angles(s.attitude);
+      f.roll = rpy.x();
+      f.pitch = rpy.y();
+      f.yaw = rpy.z();
+      f.waiting = uavs[i].reached && !finished;
+      result.samples.push_back(f);
+    }
+  };
+
+  const double tol2 = opt.position_tolerance * opt.position_tolerance;
+  const double speed2 = opt.speed_tolerance * opt.speed_tolerance;
+  for (long long tick = 0;; ++tick) {
+    const double t = static_cast<double>(tick) * dt;
+    // Arrivals, and the start of the next step once everybody is there. A UAV that holds has a
+    // transfer of zero length and may arrive in the same physics step, hence the loop.
+    bool finished = false;
+    for (;;) {
+      bool all = true;
+      for (size_t i = 0; i < n; ++i) {
+        Uav& u = uavs[i];
+        if (!u.reached && t >= u.transfer_start + u.transfer.duration()) {
+          const Eigen::Vector3d target = vec(plan.uavs[i].waypoints[step]);
+          if ((u.state.position - target).squaredNorm() <= tol2 && u.state.velocity.squaredNorm() <= speed2) {
+            u.reached = true;
+            result.arrival[i][step] = t;
+          }
+        }
+        all = all && u.reached;
+      }
+      if (!all) break;
+      if (step + 1 == steps) {
+        finished = true;
+        break;
+      }
+      ++step;
+      begin_step(t);
+    }
+
+    // Statistics of the state at time t.
+    {
+      double clearance = min_clearance, separation2 = min_separation;
+      for (size_t i = 0; i < n; ++i) {
+        const Eigen::Vector3d& p = uavs[i].state.position;
+        positions[i] = p;
+        clearance = std::min(clearance, p.z() - terrain_height_at(terrain, p.x(), p.y()));
+      }
+      for (size_t i = 0; i < n; ++i)
+        for (size_t j = i + 1; j < n; ++j)
+          separation2 = std::min(separation2, (positions[i] - positions[j]).squaredNorm());
+      min_clearance = clearance;
+      min_separation = separation2;
+    }
+    if (finished || tick % log_every == 0) log(t, finished);
+    if (finished) {
+      result.summary.mission_time = t;
+      break;
+    }
+    if (t > deadline) {
+      for (size_t i = 0; i < n; ++i)
+        if (!uavs[i].reached) {
+          const Eigen::Vector3d target = vec(plan.uavs[i].waypoints[step]);
+          throw Error("fly", "step " + std::to_string(step) + ": UAV " + std::to_string(i) +
+                                 " did not reach its waypoint by t = " + num(t) + " s (" +
+                                 num((uavs[i].state.position - target).norm()) + " m away at " +
+                                 num(uavs[i].state.velocity.norm()) + " m/s)");
+        }
+    }
+
+    // Control and integration over [t, t + dt).
+    for (size_t i = 0; i < n; ++i) {
+      Uav& u = uavs[i];
+      const MotionState ref = u.transfer.at(t - u.transfer_start);
+      const double error = (ref.position - u.state.position).norm();
+      if (!(error <= opt.divergence_distance))  // also catches NaN
+        throw Error("fly", "UAV " + std::to_string(i) + " diverged at t = " + num(t) + " s (" +
+                               num(error) + " m from its reference in step " + std::to_string(step) + ")");
+      result.max_tracking_error = std::max(result.max_tracking_error, error);
+      const RotorThrusts f = model.control(u.state, ref);
+      for (double v : f) {
+        result.min_rotor_thrust = std::min(result.min_rotor_thrust, v);
+        result.max_rotor_thrust = std::max(result.max_rotor_thrust, v);
+      }
+      const Eigen::Vector3d before = u.state.position;
+      model.step(u.state, f, dt);
+      u.distance += (u.state.position - before).norm();
+      if (u.reached) u.waiting += dt;
+    }
+    ++result.physics_steps;
+  }
+
+  auto& summary = result.summary;
+  summary.uavs.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    auto& st = summary.uavs[i];
+    st.total_distance = uavs[i].distance;
+    st.total_waiting = uavs[i].waiting;
+    const double moving = summary.mission_time - uavs[i].waiting;
+    st.average_velocity = moving > 0 ? uavs[i].distance / moving : 0.0;
+  }
+  summary.min_terrain_clearance = min_clearance;
+  summary.min_separation = std::sqrt(min_separation);
+  if (result.physics_steps == 0) result.min_rotor_thrust = result.max_rotor_thrust = 0;
+  return result;
+}
+
+}  // namespace gs::fly

@@ -1,0 +1,78 @@
+#include "testing/flight_terrain.h"
+
+#include <algorithm>
+#include <random>
+
+#include "core/motion.h"
+
+namespace gs::testing {
+
+Terrain25D flat_terrain(int cols, int rows, double resolution, double height) {
+  Terrain25D t;
+  t.height = Grid<float>(cols, rows, static_cast<float>(height));
+  t.terrain = Grid<Terrain>(cols, rows, Terrain::free);
+  t.geo.origin_x = 0;
+  t.geo.origin_y = rows * resolution;
+  t.geo.resolution = resolution;
+  return t;
+}
+
+void raise_block(Terrain25D& terrain, double x0, double y0, double x1, double y1, double height) {
+  for (int r = 0; r < terrain.height.rows; ++r)
+    for (int c = 0; c < terrain.height.cols; ++c) {
+      const Point2 p = terrain.geo.cell_centre(c, r);
+      if (p.x() >= x0 && p.x() <= x1 && p.y() >= y0 && p.y() <= y1)
+        terrain.height.at(c, r) = static_cast<float>(height);
+    }
+}
+
+PoseSet random_pose_set(uint32_t seed, int steps, int max_team, double extent, double z) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> coord(0.0, extent);
+  std::uniform_int_distribution<int> count(1, max_team);
+  std::uniform_int_distribution<int> full_step(0, steps - 1);
+  const int full = full_step(rng);
+  PoseSet set;
+  set.steps.resize(steps);
+  for (int t = 0; t < steps; ++t) {
+    const int k = t == full ? max_team : count(rng);
+    for (int i = 0; i < k; ++i) {
+      Pose p;
+      p.position = {coord(rng), coord(rng), z};
+      p.line = 0;
+      set.steps[t].poses.push_back(p);
+    }
+  }
+  set.team_size = max_team;
+  return set;
+}
+
+Plan plan_from_waypoints(const std::vector<std::vector<Point3>>& waypoints, const Terrain25D& terrain,
+                         const Mission& mission) {
+  Plan plan;
+  plan.team_size = static_cast<int>(waypoints.size());
+  plan.uavs.resize(waypoints.size());
+  const size_t steps = waypoints.empty() ? 0 : waypoints.front().size();
+  double start = 0;
+  for (size_t s = 0; s < steps; ++s) {
+    double next = start;
+    for (size_t i = 0; i < waypoints.size(); ++i) {
+      auto& u = plan.uavs[i];
+      double arrival = start;
+      if (s > 0) {
+        const auto tr = plan_transfer(waypoints[i][s - 1], waypoints[i][s], terrain, mission);
+        arrival += tr.duration();
+        plan.planned_total_distance += tr.distance();
+      }
+      u.waypoints.push_back(waypoints[i][s]);
+      u.planned_arrival.push_back(arrival);
+      u.pose.push_back(static_cast<int>(i));
+      next = std::max(next, arrival);
+    }
+    start = next;
+  }
+  plan.planned_mission_time = start;
+  return plan;
+}
+
+}  // namespace gs::testing

@@ -1,0 +1,30 @@
+#pragma once
+// Synthetic terrain and pose sets for the gs-assign / gs-fly tests and benchmarks.
+#include <cstdint>
+
+#include <vector>
+
+#include "core/formats.h"
+#include "core/mission.h"
+#include "core/raster.h"
+
+namespace gs::testing {
+
+// A flat, all-free map of cols × rows cells at `height` metres. The origin is chosen so that world
+// (0, 0) is the south-west (bottom-left) corner: x ∈ [0, cols·res], y ∈ [0, rows·res].
+Terrain25D flat_terrain(int cols, int rows, double resolution, double height = 0.0);
+
+// Sets the height of every cell whose centre lies in [x0, x1] × [y0, y1] (world metres).
+void raise_block(Terrain25D& terrain, double x0, double y0, double x1, double y1, double height);
+
+// `steps` steps; each has between 1 and max_team poses (at least one step has exactly max_team),
+// uniformly placed in [0, extent]², at height z. Deterministic for a given seed.
+PoseSet random_pose_set(uint32_t seed, int steps, int max_team, double extent, double z);
+
+// A plan in which UAV i visits waypoints[i][0], waypoints[i][1], ... (all UAVs the same number of
+// steps); pose indices are the UAV index and planned arrivals follow the synchronised motion model
+// of core/motion.h. No launch positions.
+Plan plan_from_waypoints(const std::vector<std::vector<Point3>>& waypoints, const Terrain25D& terrain,
+                         const Mission& mission);
+
+}  // namespace gs::testing

@@ -1,0 +1,232 @@
+#include "assign/assign.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <limits>
+#include <numeric>
+
+#include "core/error.h"
+#include "testing/flight_terrain.h"
+
+namespace {
+
+using gs::Point3;
+using gs::assign::assign_plan;
+
+gs::Mission test_mission() {
+  gs::Mission m;
+  m.max_speed = 1.5;
+  m.max_acceleration = 0.8;
+  m.clearance = 1.0;
+  return m;
+}
+
+// Minimum total travel time from `from` to `targets` over every injective choice (brute force).
+double best_step_time(const std::vector<Point3>& from, const std::vector<gs::Pose>& targets,
+                      const gs::Terrain25D& t, const gs::Mission& m) {
+  const Eigen::MatrixXd c = gs::assign::travel_time_matrix(from, targets, t, gs::MotionLimits::of(m));
+  std::vector<int> rows(from.size());
+  std::iota(rows.begin(), rows.end(), 0);
+  double best = std::numeric_limits<double>::infinity();
+  do {  // the first |targets| entries of each permutation take poses 0..k-1
+    double s = 0;
+    for (size_t j = 0; j < targets.size(); ++j) s += c(rows[j], static_cast<Eigen::Index>(j));
+    best = std::min(best, s);
+  } while (std::next_permutation(rows.begin(), rows.end()));
+  return best;
+}
+
+// Everything a plan promises, checked against the poses it was made from.
+void check_invariants(const gs::PoseSet& poses, const gs::Plan& plan, const gs::Terrain25D& t,
+                      const gs::Mission& m, bool default_launch) {
+  const size_t n = static_cast<size_t>(plan.team_size);
+  const size_t steps = poses.steps.size();
+  ASSERT_EQ(plan.uavs.size(), n);
+  size_t largest = 0;
+  for (const auto& s : poses.steps) largest = std::max(largest, s.poses.size());
+  EXPECT_EQ(n, largest);
+  double start = 0, distance = 0;
+  std::vector<Point3> at(n);
+  for (size_t i = 0; i < n; ++i) {
+    ASSERT_EQ(plan.uavs[i].waypoints.size(), steps);
+    ASSERT_EQ(plan.uavs[i].planned_arrival.size(), steps);
+    ASSERT_EQ(plan.uavs[i].pose.size(), steps);
+    at[i] = default_launch ? plan.uavs[i].waypoints[0] : plan.launch[i];
+  }
+  for (size_t s = 0; s < steps; ++s) {
+    const auto& targets = poses.steps[s].poses;
+    std::vector<int> taken(targets.size(), 0);
+    double next = start;
+    for (size_t i = 0; i < n; ++i) {
+      const auto& u = plan.uavs[i];
+      const int k = u.pose[s];
+      ASSERT_GE(k, -1);
+      ASSERT_LT(k, static_cast<int>(targets.size()));
+      double travel = 0;
+      if (k >= 0) {
+        ++taken[k];
+        EXPECT_EQ(u.waypoints[s], targets[k].position);
+        const auto tr = gs::plan_transfer(at[i], targets[k].position, t, m);
+        travel = tr.duration();
+        distance += tr.distance();
+      } else {
+        EXPECT_EQ(u.waypoints[s], at[i]) << "a UAV without a pose holds where it is";
+      }
+      EXPECT_NEAR(u.planned_arrival[s], start + travel, 1e-9);
+      next = std::max(next, u.planned_arrival[s]);
+      at[i] = u.waypoints[s];
+    }
+    for (size_t k = 0; k < targets.size(); ++k) EXPECT_EQ(taken[k], 1) << "step " << s << " pose " << k;
+    start = next;
+  }
+  EXPECT_NEAR(plan.planned_mission_time, start, 1e-9);
+  EXPECT_NEAR(plan.planned_total_distance, distance, 1e-9);
+}
+
+TEST(AssignPlan, InvariantsOnRandomPoseSets) {
+  const auto terrain = gs::testing::flat_terrain(60, 60, 0.5);
+  const auto m = test_mission();
+  for (uint32_t seed = 1; seed <= 10; ++seed) {
+    const auto poses = gs::testing::random_pose_set(seed, 12, 6, 30.0, 6.0);
+    const auto plan = assign_plan(poses, terrain, m);
+    check_invariants(poses, plan, terrain, m, true);
+    EXPECT_TRUE(plan.launch.empty());
+  }
+}
+
+TEST(AssignPlan, EachStepMinimisesTotalTravelTime) {
+  auto terrain = gs::testing::flat_terrain(60, 60, 0.5);
+  gs::testing::raise_block(terrain, 10, 0, 14, 30, 8.0);  // a ridge worth climbing over
+  const auto m = test_mission();
+  for (uint32_t seed = 11; seed <= 16; ++seed) {
+    const auto poses = gs::testing::random_pose_set(seed, 8, 6, 30.0, 6.0);
+    const auto plan = assign_plan(poses, terrain, m);
+    for (size_t s = 1; s < poses.steps.size(); ++s) {
+      std::vector<Point3> from;
+      for (const auto& u : plan.uavs) from.push_back(u.waypoints[s - 1]);
+      double step_start = 0;
+      for (const auto& u : plan.uavs) step_start = std::max(step_start, u.planned_arrival[s - 1]);
+      double chosen = 0;
+      for (const auto& u : plan.uavs) chosen += u.planned_arrival[s] - step_start;
+      EXPECT_NEAR(chosen, best_step_time(from, poses.steps[s].poses, terrain, m), 1e-9)
+          << "seed " << seed << " step " << s;
+    }
+  }
+}
+
+TEST(AssignPlan, DefaultLaunchIsTheFirstStep) {
+  gs::PoseSet poses;
+  poses.steps.resize(3);
+  poses.steps[0].poses = {{Point3{5, 5, 6}, 0}};
+  poses.steps[1].poses = {{Point3{5, 8, 6}, 0}, {Point3{9, 5, 6}, 0}, {Point3{5, 5, 6}, 0}};
+  poses.steps[2].poses = {{Point3{20, 8, 6}, 0}};
+  poses.team_size = 3;
+  const auto terrain = gs::testing::flat_terrain(60, 60, 0.5);
+  const auto plan = assign_plan(poses, terrain, test_mission());
+  check_invariants(poses, plan, terrain, test_mission(), true);
+  ASSERT_EQ(plan.team_size, 3);
+  EXPECT_EQ(plan.uavs[0].pose[0], 0);
+  EXPECT_EQ(plan.uavs[1].pose[0], -1);
+  EXPECT_EQ(plan.uavs[2].pose[0], -1);
+  for (const auto& u : plan.uavs) {
+    EXPECT_EQ(u.waypoints[0], (Point3{5, 5, 6}));
+    EXPECT_EQ(u.planned_arrival[0], 0.0);
+  }
+  // Step 2: one UAV has no travel at all (pose 2 is where they all are).
+  int zero = 0;
+  for (const auto& u : plan.uavs) zero += u.planned_arrival[1] == 0.0;
+  EXPECT_EQ(zero, 1);
+  // Step 3: only one pose, (20, 8); the UAV at (9, 5) is closest and takes it, the others hold.
+  int holding = 0;
+  for (const auto& u : plan.uavs) holding += u.pose[2] == -1;
+  EXPECT_EQ(holding, 2);
+  for (const auto& u : plan.uavs) {
+    if (u.pose[2] == 0) {
+      EXPECT_EQ(u.waypoints[1], (Point3{9, 5, 6}));
+    }
+  }
+  const double expected_last = gs::trapezoid_time(std::hypot(11.0, 3.0), 1.5, 0.8);
+  EXPECT_NEAR(plan.planned_mission_time,
+              gs::trapezoid_time(4.0, 1.5, 0.8) + expected_last, 1e-9);
+}
+
+TEST(AssignPlan, ExplicitLaunchIsRecordedAndAssigned) {
+  auto poses = gs::testing::random_pose_set(5, 6, 4, 20.0, 6.0);
+  const auto terrain = gs::testing::flat_terrain(60, 60, 0.5);
+  gs::assign::AssignOptions opt;
+  opt.launch = {Point3{0, 0, 6}, Point3{1, 0, 6}, Point3{2, 0, 6}, Point3{3, 0, 6}};
+  const auto plan = assign_plan(poses, terrain, test_mission(), opt);
+  EXPECT_EQ(plan.launch, opt.launch);
+  check_invariants(poses, plan, terrain, test_mission(), false);
+  opt.launch.pop_back();
+  EXPECT_THROW(assign_plan(poses, terrain, test_mission(), opt), gs::Error);
+}
+
+TEST(AssignPlan, PrefersTheUavThatNeedNotClimb) {
+  // Two UAVs, one pose beyond a tall wall. The UAV on the same side reaches it with no climb.
+  auto terrain = gs::testing::flat_terrain(80, 20, 0.5);
+  gs::testing::raise_block(terrain, 19, 0, 21, 10, 20.0);
+  gs::PoseSet poses;
+  poses.steps.resize(2);
+  poses.steps[0].poses = {{Point3{10, 5, 6}, 0}, {Point3{23, 5, 6}, 0}};
+  poses.steps[1].poses = {{Point3{33, 5, 6}, 0}};
+  const auto plan = assign_plan(poses, terrain, test_mission());
+  EXPECT_EQ(plan.uavs[1].pose[1], 0);
+  EXPECT_EQ(plan.uavs[0].pose[1], -1);
+}
+
+TEST(AssignPlan, IsDeterministicWithTies) {
+  // Every UAV starts at the same place, so many assignments tie.
+  gs::PoseSet poses;
+  poses.steps.resize(4);
+  poses.steps[0].poses = {{Point3{10, 10, 6}, 0}};
+  poses.steps[1].poses = {{Point3{12, 10, 6}, 0}, {Point3{8, 10, 6}, 0}, {Point3{10, 12, 6}, 0},
+                          {Point3{10, 8, 6}, 0}};
+  poses.steps[2].poses = {{Point3{10, 10, 6}, 0}, {Point3{10, 10, 6}, 0}};
+  poses.steps[3].poses = poses.steps[1].poses;
+  const auto terrain = gs::testing::flat_terrain(40, 40, 0.5);
+  const auto a = assign_plan(poses, terrain, test_mission());
+  check_invariants(poses, a, terrain, test_mission(), true);
+  for (int rep = 0; rep < 3; ++rep) {
+    const auto b = assign_plan(poses, terrain, test_mission());
+    for (size_t i = 0; i < a.uavs.size(); ++i) {
+      EXPECT_EQ(a.uavs[i].pose, b.uavs[i].pose);
+      EXPECT_EQ(a.uavs[i].waypoints, b.uavs[i].waypoints);
+      EXPECT_EQ(a.uavs[i].planned_arrival, b.uavs[i].planned_arrival);
+    }
+    EXPECT_EQ(a.planned_mission_time, b.planned_mission_time);
+  }
+}
+
+TEST(AssignPlan, StepsWithoutPosesHold) {
+  gs::PoseSet poses;
+  poses.steps.resize(3);
+  poses.steps[0].poses = {{Point3{4, 4, 6}, 0}, {Point3{6, 4, 6}, 0}};
+  poses.steps[2].poses = {{Point3{4, 9, 6}, 0}};
+  const auto terrain = gs::testing::flat_terrain(40, 40, 0.5);
+  const auto plan = assign_plan(poses, terrain, test_mission());
+  check_invariants(poses, plan, terrain, test_mission(), true);
+  for (const auto& u : plan.uavs) EXPECT_EQ(u.pose[1], -1);
+}
+
+TEST(AssignPlan, RejectsBadInput) {
+  const auto terrain = gs::testing::flat_terrain(10, 10, 1.0);
+  EXPECT_THROW(assign_plan(gs::PoseSet{}, terrain, test_mission()), gs::Error);
+  gs::PoseSet empty_steps;
+  empty_steps.steps.resize(2);
+  EXPECT_THROW(assign_plan(empty_steps, terrain, test_mission()), gs::Error);
+  auto poses = gs::testing::random_pose_set(1, 3, 3, 5.0, 6.0);
+  poses.team_size = 5;
+  EXPECT_THROW(assign_plan(poses, terrain, test_mission()), gs::Error);
+  poses.team_size = 3;
+  auto m = test_mission();
+  m.max_speed = 0;
+  EXPECT_THROW(assign_plan(poses, terrain, m), gs::Error);
+  gs::PoseSet late;
+  late.steps.resize(2);
+  late.steps[1].poses = {{Point3{1, 1, 6}, 0}};
+  EXPECT_THROW(assign_plan(late, terrain, test_mission()), gs::Error);
+}
+
+}  // namespace
