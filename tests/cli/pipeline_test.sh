@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# pipeline_test.sh SOURCE_DIR BIN_DIR WORK_DIR MAP: runs Makefile.pipeline on maps/MAP, validates
+# every JSON output against its schema, checks the verdict and compares with tests/golden/MAP.
+set -euo pipefail
+src=$1 bin=$2 work=$3 map=$4
+out=$work/$map
+rm -rf "$out"
+mkdir -p "$work"
+cd "$src"
+make -s -f Makefile.pipeline MAP=maps/$map OUT="$out" BIN="$bin"
+/usr/bin/python3 scripts/validate-json "$out"/*.json
+/usr/bin/python3 - "$out/verify.json" <<'PY'
+import json, sys
+v = json.load(open(sys.argv[1]))
+assert v["guarantee_held"], "guarantee not held"
+PY
+if [ -d "tests/golden/$map" ]; then
+  /usr/bin/python3 scripts/compare-golden "tests/golden/$map" "$out"
+else
+  echo "pipeline_test: no tests/golden/$map (run scripts/update-golden)" >&2
+  exit 1
+fi
