@@ -28,3 +28,5 @@ gs_add_module(assign DEPS gs_core)
 gs_add_module(fly DEPS gs_core)
 gs_add_module(verify DEPS gs_core gs_visibility)
 gs_add_module(render DEPS gs_core gs_visibility)
+set(GS_ALL_MODULES gs_visibility gs_polygonize gs_simplify gs_sweep gs_cover gs_assign gs_fly gs_verify gs_render
+    PARENT_SCOPE)

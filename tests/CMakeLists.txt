@@ -16,7 +16,9 @@ foreach(dir ${unit_dirs})
     file(GLOB sources CONFIGURE_DEPENDS ${dir}/*.cpp)
     if(sources)
       add_executable(test_${module} ${sources})
-      target_link_libraries(test_${module} PRIVATE gs_${module} gs_testing GTest::gtest_main)
+      # A test may build its fixtures with any module (the simplify tests polygonize Freiburg);
+      # only the library code keeps stages apart.
+      target_link_libraries(test_${module} PRIVATE gs_${module} ${GS_ALL_MODULES} gs_testing GTest::gtest_main)
       target_compile_definitions(test_${module} PRIVATE
         GS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GS_BINARY_DIR="${CMAKE_BINARY_DIR}")
       gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

@@ -15,11 +15,21 @@
 
 namespace gs {
 
-// Height rule and mask override of DESIGN §3, obstacles grown, border as wall.
-// `mask_rgb` is CV_8UC3 in R, G, B order, or null.
+// DESIGN §3 classification.
+// - Height rule (spec.height_classification): maxΔ = largest |Δh| to a cell of the 5×5 window,
+//   avgΔ = mean |Δh| to the other cells of the 3×3 window (cells off the raster are ignored);
+//   maxΔ > wall_height → wall; else avgΔ > flat_height or maxΔ > 1.5·flat_height → obstacle.
+// - Mask (CV_8UC3 / CV_8UC4, same size as `height`; channel order RGB or BGR: both rules are
+//   symmetric in R and B): green (R < 120, G > 200, B < 120) → vegetation when
+//   spec.mask_vegetation; otherwise wall unless R, G and B are all > spec.mask_wall_threshold;
+//   other cells keep their height class.
+// - Non-traversable cells are then grown by spec.grow_obstacles cells (8-neighbourhood, a grown
+//   cell takes the strongest class around it), and finally spec.border cells around the image
+//   become wall.
 Grid<Terrain> classify(const Grid<float>& height, const cv::Mat* mask_rgb, const MapSpec& spec);
 
-// E: traversable cells 8-connected to `start` (the largest component when absent).
+// E: traversable cells 8-connected to `start`, or the largest such component without a start.
+// Returns 1 for cells of E, 0 elsewhere.
 Grid<uint8_t> reachable_free_space(const Grid<Terrain>& terrain, std::optional<Cell> start);
 
 struct LoadedMap {

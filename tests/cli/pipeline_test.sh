@@ -12,7 +12,7 @@ make -s -f Makefile.pipeline MAP=maps/$map OUT="$out" BIN="$bin"
 /usr/bin/python3 - "$out/verify.json" <<'PY'
 import json, sys
 v = json.load(open(sys.argv[1]))
-assert v["guarantee_held"], "guarantee not held"
+assert v["guarantee"], "guarantee not held"
 PY
 if [ -d "tests/golden/$map" ]; then
   /usr/bin/python3 scripts/compare-golden "tests/golden/$map" "$out"
