@@ -1,0 +1,109 @@
+#include "sweep/evaluate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <set>
+#include <string>
+
+#include "core/error.h"
+
+namespace gs::sweep {
+
+std::vector<BridgeGuard> find_bridges(const Geodesic& geo, const std::vector<bool>& artificial,
+                                      double sensor_range) {
+  std::vector<BridgeGuard> out;
+  const int n = geo.size();
+  if (artificial.empty()) return out;
+  if (static_cast<int>(artificial.size()) != n)
+    throw Error("polygon has " + std::to_string(n) + " vertices but " +
+                std::to_string(artificial.size()) + " artificial flags");
+  std::vector<int> twin(n, -1);
+  for (int i = 0; i < n; ++i) {
+    if (!artificial[i] || twin[i] >= 0) continue;
+    for (int j = 0; j < n; ++j) {
+      if (j == i || !artificial[j] || twin[j] >= 0) continue;
+      if (geo.vertex(i) == geo.vertex(j + 1) && geo.vertex(i + 1) == geo.vertex(j)) {
+        twin[i] = j;
+        twin[j] = i;
+        out.push_back({i, j, geo.edge_length(i) / (2 * sensor_range)});
+        break;
+      }
+    }
+    if (twin[i] < 0)
+      throw Error("artificial edge " + std::to_string(i) + " has no coincident opposite edge (not a bridge)");
+  }
+  return out;
+}
+
+void check_order(int n, int root, const std::vector<int>& order) {
+  if (root < 0 || root >= n)
+    throw Error("root edge " + std::to_string(root) + " is not an edge of a polygon with " +
+                std::to_string(n) + " edges");
+  std::vector<char> seen(n, 0);
+  seen[root] = 1;
+  for (int e : order) {
+    if (e < 0 || e >= n) throw Error("order names edge " + std::to_string(e) + ", polygon has " + std::to_string(n));
+    if (seen[e]) throw Error("order reaches edge " + std::to_string(e) + " twice (or reaches the root)");
+    seen[e] = 1;
+  }
+  if (static_cast<int>(order.size()) != n - 1)
+    throw Error("order must list every edge except the root exactly once: got " +
+                std::to_string(order.size()) + " of " + std::to_string(n - 1));
+}
+
+namespace {
+
+// B(S) from its definition: the sum over the circular gaps between consecutive members.
+double blocking(const CostModel& costs, const std::set<int>& s) {
+  if (s.size() == 1) return costs.block(*s.begin(), *s.begin());
+  double sum = 0;
+  for (auto it = s.begin(); it != s.end(); ++it) {
+    auto next = std::next(it) == s.end() ? s.begin() : std::next(it);
+    sum += costs.block(*it, *next);
+  }
+  return sum;
+}
+
+// Guards of the bridges with exactly one side reached, before or after the step: the bridge is
+// an open door into contaminated space for the whole step in either case.
+double guards(const std::vector<BridgeGuard>& bridges, const std::set<int>& before, int reached) {
+  double sum = 0;
+  for (const auto& g : bridges) {
+    bool a = before.count(g.side_a), b = before.count(g.side_b);
+    bool a2 = a || g.side_a == reached, b2 = b || g.side_b == reached;
+    if (a != b || a2 != b2) sum += g.cost;
+  }
+  return sum;
+}
+
+}  // namespace
+
+Evaluation evaluate(const CostModel& costs, const std::vector<BridgeGuard>& bridges, int root,
+                    const std::vector<int>& order) {
+  const int n = costs.size();
+  check_order(n, root, order);
+  Evaluation ev;
+  std::set<int> s{root};
+  ev.cost_adapted = guards(bridges, s, root);
+  for (int o : order) {
+    auto after = s.upper_bound(o);
+    int b = after == s.end() ? *s.begin() : *after;
+    int a = after == s.begin() ? *s.rbegin() : *std::prev(after);
+    SplitEvent e;
+    e.edge = o;
+    e.left = a;
+    e.right = b;
+    double c = costs.split(o, a, b, &e.split_point);
+    e.step_cost = blocking(costs, s) - costs.block(a, b) + c;
+    e.adapted_step_cost = e.step_cost + guards(bridges, s, o);
+    s.insert(o);
+    e.blocking_after = blocking(costs, s);
+    ev.cost_2d = std::max(ev.cost_2d, e.step_cost);
+    ev.cost_adapted = std::max(ev.cost_adapted, e.adapted_step_cost);
+    ev.events.push_back(e);
+  }
+  return ev;
+}
+
+}  // namespace gs::sweep

@@ -1,0 +1,21 @@
+#pragma once
+// Turning an obstacle sequence into moving lines (DESIGN §4, Motion). Lines are in the local
+// frame here; plan_sweep shifts them back to world metres.
+#include <vector>
+
+#include "core/formats.h"
+#include "sweep/costs.h"
+
+namespace gs::sweep {
+
+// Directed Hausdorff distances both ways, on polylines sampled every `spacing` metres.
+double hausdorff(const Polyline& a, const Polyline& b, double spacing);
+double polyline_length(const Polyline& l);
+
+// L(1..T): per split, the line of the gap pushes forward to the split point through geodesics
+// from e_a via q(t) to e_b, then its halves relax to shortest(e_a,e_o) and shortest(e_o,e_b).
+// Other lines wait. Consecutive configurations of the moving line are within `delta`.
+std::vector<SweepStep> sweep_motion(const CostModel& costs, int root, const std::vector<SplitEvent>& events,
+                                    double delta);
+
+}  // namespace gs::sweep

@@ -1,0 +1,25 @@
+#pragma once
+// gs-sweep's library: the order in which a sweep line team reaches the polygon's edges, its cost
+// and the moving lines L(1..T). DESIGN §4; docs/sweep.md describes the choices made here.
+#include <string>
+#include <vector>
+
+#include "core/formats.h"
+
+namespace gs::sweep {
+
+struct SweepOptions {
+  std::string method = "choice-set";  // "choice-set" | "exact" | "given"
+  double sensor_range = 4.2;
+  double delta = 2.1;                 // max Hausdorff distance between consecutive lines, metres
+  size_t exact_max_edges = 20;
+  int given_root = -1;
+  std::vector<int> given_order;
+  bool motion = true;                 // compute SweepPlan::steps
+};
+
+// Throws gs::Error for bad input (fewer than 3 edges, unknown method, exact above its size limit,
+// a given order that is not a permutation of the other edges, unpaired bridge edges).
+SweepPlan plan_sweep(const BridgedPolygon& polygon, const SweepOptions& options);
+
+}  // namespace gs::sweep
