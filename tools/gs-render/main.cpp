@@ -1,0 +1,74 @@
+// gs-render: a map and any stage's outputs → PNG pictures, and a GIF animation of the flight.
+#include <optional>
+
+#include "core/cli.h"
+#include "core/error.h"
+#include "core/flight_log.h"
+#include "core/formats_io.h"
+#include "core/map_io.h"
+#include "core/terrain.h"
+#include "render/render.h"
+
+int main(int argc, char** argv) {
+  struct {
+    std::string map, polygon, simple, sweep, poses, plan, flight, output;
+    int contamination_frames = 9;
+    bool animation = false;
+    gs::MissionOptions mission;
+  } opt;
+  const std::vector<std::string> keys = {"flight_height", "sensor_range", "target_height"};
+  return gs::run_tool(
+      argc, argv,
+      {"gs-render", "Draw the map and whatever stage outputs are given as pictures a person can read.",
+       "gs-render --map maps/corridor/map.json --simple simple.json --sweep sweep.json --poses poses.json "
+       "--plan plan.json --flight-log flight.csv --animation -o pictures"},
+      [&](CLI::App& app) {
+        app.add_option("--map", opt.map, "Map description (gs-map/1)")->required();
+        app.add_option("--polygon", opt.polygon, "Free-space polygon (gs-polygon/1): rings drawn on map.png");
+        app.add_option("--simple", opt.simple, "Simplified, bridged polygon (gs-simple/1): rings and bridges on map.png");
+        app.add_option("--sweep", opt.sweep, "Sweep schedule (gs-sweep/1) → sweep.png");
+        app.add_option("--poses", opt.poses, "UAV poses (gs-poses/1) → poses.png");
+        app.add_option("--plan", opt.plan, "Team plan (gs-plan/1) → trajectories.png, contamination.png");
+        app.add_option("--flight-log", opt.flight, "Flight log CSV of gs-fly → trajectories.png, contamination.png");
+        app.add_option("--contamination-frames", opt.contamination_frames, "Snapshots in contamination.png")
+            ->check(CLI::Range(1, 36));
+        app.add_flag("--animation", opt.animation, "Also write flight.gif (needs --plan or --flight-log)");
+        app.add_option("-o,--output", opt.output, "Folder for the pictures (created if missing)")->required();
+        gs::add_mission_options(app, opt.mission, keys);
+      },
+      [&](gs::ToolContext& ctx) {
+        if (opt.animation && opt.plan.empty() && opt.flight.empty())
+          throw gs::UsageError("--animation needs --plan or --flight-log");
+        gs::LoadedMap map = gs::load_map(opt.map);
+        std::optional<gs::PolygonWithHoles> polygon;
+        std::optional<gs::SimplePolygon> simple;
+        std::optional<gs::SweepPlan> sweep;
+        std::optional<gs::PoseSet> poses;
+        std::optional<gs::Plan> plan;
+        std::optional<std::vector<gs::FlightSample>> flight;
+        if (!opt.polygon.empty()) polygon = gs::read_polygon_file(opt.polygon);
+        if (!opt.simple.empty()) simple = gs::read_simple_file(opt.simple);
+        if (!opt.sweep.empty()) sweep = gs::read_sweep_file(opt.sweep);
+        if (!opt.poses.empty()) poses = gs::read_poses_file(opt.poses);
+        if (!opt.plan.empty()) plan = gs::read_plan_file(opt.plan);
+        if (!opt.flight.empty()) {
+          flight = gs::read_flight_log(opt.flight);
+          if (flight->empty()) throw gs::Error(opt.flight, "the flight log has no samples");
+        }
+
+        gs::render::Scene scene;
+        scene.terrain = &map.terrain;
+        scene.map_name = map.spec.name;
+        scene.mission = gs::resolve_mission(opt.mission, &map.spec);
+        scene.polygon = polygon ? &*polygon : nullptr;
+        scene.simple = simple ? &*simple : nullptr;
+        scene.sweep = sweep ? &*sweep : nullptr;
+        scene.poses = poses ? &*poses : nullptr;
+        scene.plan = plan ? &*plan : nullptr;
+        scene.flight = flight ? &*flight : nullptr;
+        gs::render::RenderOptions options;
+        options.contamination_frames = opt.contamination_frames;
+        gs::render::write_pictures(scene, options, opt.animation, opt.output,
+                                   [&](const std::string& line) { ctx.log(line); });
+      });
+}
