@@ -37,9 +37,19 @@ std::string escape_pointer_token(const std::string& key) {
 // keep only what follows the last ": " of that preamble.
 std::string short_parse_message(const std::string& what) {
   auto pos = what.find("syntax error while parsing");
-  if (pos != std::string::npos) return what.substr(pos);
-  pos = what.rfind(": ");
-  return pos == std::string::npos ? what : what.substr(pos + 2);
+  std::string msg = pos != std::string::npos ? what.substr(pos)
+                    : what.rfind(": ") != std::string::npos ? what.substr(what.rfind(": ") + 2)
+                                                            : what;
+  // The message quotes what was read last, which may hold newlines: errors are one line.
+  std::string out;
+  for (char c : msg) {
+    if (c == '\n') out += "\\n";
+    else if (c == '\r') out += "\\r";
+    else if (c == '\t') out += "\\t";
+    else if (static_cast<unsigned char>(c) < 0x20) out += '?';
+    else out += c;
+  }
+  return out;
 }
 
 }  // namespace

@@ -79,8 +79,8 @@ MapSpec read_map_spec(const std::filesystem::path& map_json) {
     if (auto v = cls->optional("height_rule")) spec.height_classification = v->boolean();
     if (auto v = cls->optional("wall_height")) spec.wall_height = v->positive();
     if (auto v = cls->optional("flat_height")) spec.flat_height = v->positive();
-    if (auto v = cls->optional("grow")) spec.grow_obstacles = static_cast<int>(v->integer_in(0, 100));
-    if (auto v = cls->optional("border")) spec.border = static_cast<int>(v->integer_in(0, 100));
+    if (auto v = cls->optional("grow")) spec.grow_obstacles = static_cast<int>(v->integer_in(0, 1000000));
+    if (auto v = cls->optional("border")) spec.border = static_cast<int>(v->integer_in(0, 1000000));
   }
   if (auto mask = root.optional("mask")) {
     mask->only_keys({"file", "wall_threshold", "vegetation", "shrub_height"});

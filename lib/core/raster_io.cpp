@@ -1,5 +1,8 @@
 #include "core/raster_io.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <mutex>
@@ -51,13 +54,36 @@ void require_file(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) throw Error(path, "no such file");
 }
 
+// libpng reports a corrupt file on stderr by itself before OpenCV returns an empty image; the
+// user gets our one line instead, so stderr is closed for the duration of the decode.
+class StderrSilenced {
+ public:
+  StderrSilenced() : saved_(::dup(STDERR_FILENO)) {
+    int null = ::open("/dev/null", O_WRONLY);
+    if (null >= 0) {
+      ::dup2(null, STDERR_FILENO);
+      ::close(null);
+    }
+  }
+  ~StderrSilenced() {
+    if (saved_ >= 0) {
+      ::dup2(saved_, STDERR_FILENO);
+      ::close(saved_);
+    }
+  }
+
+ private:
+  int saved_;
+};
+
 cv::Mat read_with_opencv(const std::string& path, int flags, size_t max_cells) {
   require_file(path);
   cv::Mat image;
   try {
+    StderrSilenced quiet;
     image = cv::imread(path, flags);
   } catch (const cv::Exception& e) {
-    throw Error(path, "cannot decode image");
+    throw Error(path, "cannot decode image (corrupt or not a PNG)");
   }
   if (image.empty()) throw Error(path, "cannot decode image (corrupt or not a PNG)");
   check_size(path, image.cols, image.rows, max_cells);

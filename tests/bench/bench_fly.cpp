@@ -9,6 +9,7 @@
 #include <random>
 #include <sstream>
 
+#include "core/flight_log.h"
 #include "fly/fly.h"
 #include "testing/flight_terrain.h"
 
@@ -55,10 +56,10 @@ int main(int argc, char** argv) {
   }
   std::ostringstream csv;
   const auto c0 = std::chrono::steady_clock::now();
-  gs::fly::write_flight_csv(csv, result.samples);
+  csv << gs::flight_log_csv(result.samples);
   const auto c1 = std::chrono::steady_clock::now();
   std::istringstream in(csv.str());
-  const auto back = gs::fly::read_flight_csv(in, "flight.csv");
+  const auto back = gs::parse_flight_log(in, "flight.csv");
   const auto c2 = std::chrono::steady_clock::now();
 
   const double sim = result.summary.mission_time;

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "core/terrain.h"
 #include "polygonize/polygonize.h"
 #include "testing/paths.h"
 #include "testing/raster_freiburg.h"

@@ -14,8 +14,14 @@ import sys
 import tempfile
 
 
+def substitute(text: str, subs: dict) -> str:
+    for key, value in subs.items():
+        text = text.replace("{" + key + "}", value)
+    return text
+
+
 def main() -> int:
-    bin_dir = pathlib.Path(sys.argv[1])
+    bin_dir = pathlib.Path(sys.argv[1]).resolve()
     cases_file = pathlib.Path(sys.argv[2]).resolve()
     only = sys.argv[3] if len(sys.argv) > 3 else None
     data = cases_file.parent
@@ -30,16 +36,16 @@ def main() -> int:
             subs = {"data": str(data), "maps": str(repo / "maps"), "tmp": tmp,
                     "freiburg": str(repo.parent / "shared" / "maps" / "freiburg")}
             for name, text in case.get("files", {}).items():
-                pathlib.Path(tmp, name).write_text(text.format(**subs) if case.get("format_files") else text)
+                pathlib.Path(tmp, name).write_text(substitute(text, subs) if case.get("format_files") else text)
             for name, spec in case.get("derived", {}).items():
                 # {"from": path, "truncate": n} or {"from": path, "replace": [old, new]}
-                src = pathlib.Path(spec["from"].format(**subs)).read_bytes()
+                src = pathlib.Path(substitute(spec["from"], subs)).read_bytes()
                 if "truncate" in spec:
                     src = src[: spec["truncate"]]
                 if "replace" in spec:
                     src = src.replace(spec["replace"][0].encode(), spec["replace"][1].encode())
                 pathlib.Path(tmp, name).write_bytes(src)
-            args = [a.format(**subs) for a in case["args"]]
+            args = [substitute(a, subs) for a in case["args"]]
             proc = subprocess.run([str(bin_dir / case["tool"])] + args, cwd=tmp, capture_output=True,
                                   text=True, timeout=case.get("timeout", 120))
             ran += 1
@@ -49,7 +55,7 @@ def main() -> int:
                 problems.append(f"exit {proc.returncode}, expected {case['exit']}")
             expected = case.get("stderr")
             if expected is not None:
-                expected = expected.format(**subs)
+                expected = substitute(expected, subs)
                 if case.get("stderr_prefix"):
                     ok = stderr.startswith(expected)
                 else:

@@ -133,7 +133,7 @@ TEST(FlightCsv, BadRowsNameTheLine) {
             "flight.csv: line 2: column waiting: \"yes\" is not 0 or 1");
   EXPECT_NE(error_of("t,uav,x\n" + ok).find("flight.csv: line 1: expected the header"), std::string::npos);
   EXPECT_NE(error_of("").find("flight.csv: empty file"), std::string::npos);
-  EXPECT_EQ(error_of(h + ok + "\n" + ok), "flight.csv: line 4: blank line inside the data");
+  EXPECT_EQ(error_of(h + ok + "\n" + ok), "flight.csv: line 3: blank line inside the data");
   EXPECT_EQ(error_of(h + ok), "no error");
 }
 
