@@ -98,7 +98,12 @@ bool Geodesic::in_wedge(int k, const Point2& t) const {
   return straight ? out >= 0 : true;  // a slit tip sees all around
 }
 
-bool Geodesic::side_ok(const Site& s, const Point2& t) const {
+bool Geodesic::side_ok(const Site& s, const Site& other) const {
+  const Point2& t = other.p;
+  // A constructed point of one of the corner's own edges bounds its wedge; rounding must not
+  // put it outside.
+  if (s.corner >= 0 && other.edge >= 0 && (other.edge == s.corner || other.edge == wrap(s.corner - 1)))
+    return true;
   if (s.corner >= 0) return in_wedge(s.corner, t);
   if (s.edge < 0) {
     // A free point that happens to be a corner (a moving line's pivot) may leave only into one
@@ -123,8 +128,12 @@ bool Geodesic::passes_through_ok(int k, const Point2& a, const Point2& b) const 
 }
 
 bool Geodesic::visible(const Site& a, const Site& b) const {
-  if (a.p == b.p) return a.corner == b.corner && a.edge == b.edge;
-  if (!side_ok(a, b.p) || !side_ok(b, a.p)) return false;
+  // Equal coordinates: the same owner, or a free point (a moving line's pivot) lying there. Two
+  // owners at one position are the two sides of a bridge, which a path must not cross.
+  if (a.p == b.p)
+    return (a.corner == b.corner && a.edge == b.edge) || (a.corner < 0 && a.edge < 0) ||
+           (b.corner < 0 && b.edge < 0);
+  if (!side_ok(a, b) || !side_ok(b, a)) return false;
   const double xmin = std::min(a.p.x(), b.p.x()), xmax = std::max(a.p.x(), b.p.x());
   const double ymin = std::min(a.p.y(), b.p.y()), ymax = std::max(a.p.y(), b.p.y());
   const int n = size();
@@ -278,18 +287,90 @@ Polyline Geodesic::chain_from(int a, int ri) const {
 }
 
 Polyline Geodesic::path_to(int a, const Site& s) const {
-  std::vector<double> d;
-  std::vector<Source> src;
-  distances_to(s, d, src);
-  const Source& best = src[a];
+  // distances_to() for the one edge a: the last leg starts at a visible reflex corner or at the
+  // perpendicular foot on e_a.
+  a = wrap(a);
+  // A point of e_a itself (a constructed one is only within rounding of its edge).
+  if (s.edge == a || s.corner == a || s.corner == wrap(a + 1)) return {s.p};
+  const size_t r = reflex_.size();
+  const double* g = &g_[a * r];
+  double best = kInfinity;
+  int via = -1;  // index into reflex_, or -1: straight from e_a
+  for (size_t i = 0; i < r; ++i) {
+    const double d = g[i] + dist(v_[reflex_[i]], s.p);
+    if (d < best && visible(corner_site(reflex_[i]), s)) {
+      best = d;
+      via = static_cast<int>(i);
+    }
+  }
+  Site f = edge_site(a, foot(a, s.p));
   Polyline out;
-  if (best.kind == Source::line || best.weight == 0) {
-    out.push_back(best.kind == Source::line ? edge_point(a, foot(a, s.p)) : vertex(best.id));
+  if (dist(f.p, s.p) < best && visible(f, s)) {
+    out.push_back(f.p);
+  } else if (via >= 0) {
+    if (g[via] == 0) out.push_back(v_[reflex_[via]]);
+    else out = chain_from(a, via);
   } else {
-    auto it = std::find(reflex_.begin(), reflex_.end(), best.id);
-    out = chain_from(a, static_cast<int>(it - reflex_.begin()));
+    return {};
   }
   if (out.back() != s.p) out.push_back(s.p);
+  return out;
+}
+
+Site Geodesic::locate(const Point2& p) const {
+  if (corner_at_.count({p.x(), p.y()})) return Site{p};  // side_ok() knows its wedges
+  const int n = size();
+  const double eps = 1e-9 * std::max({1.0, std::abs(p.x()), std::abs(p.y())});
+  int found = -1;
+  for (int e = 0; e < n; ++e) {
+    const double* bx = &box_[4 * e];
+    if (p.x() < bx[0] - eps || p.x() > bx[2] + eps || p.y() < bx[1] - eps || p.y() > bx[3] + eps) continue;
+    const Point2 q = edge_point(e, foot(e, p));
+    if (dist(p, q) > eps) continue;
+    if (found >= 0) return Site{p};  // on a bridge (or at a corner): no single owner
+    found = e;
+  }
+  if (found < 0) return Site{p};
+  return edge_site(found, foot(found, p));
+}
+
+Polyline Geodesic::path_between_points(const Site& s, const Site& t) const {
+  if (visible(s, t)) return s.p == t.p ? Polyline{s.p} : Polyline{s.p, t.p};
+  const size_t r = reflex_.size();
+  std::vector<double> d(r, kInfinity);
+  std::vector<int> pred(r, -1);
+  std::vector<char> done(r, 0);
+  for (size_t i = 0; i < r; ++i)
+    if (visible(corner_site(reflex_[i]), s)) d[i] = dist(v_[reflex_[i]], s.p);
+  for (size_t it = 0; it < r; ++it) {
+    size_t u = r;
+    for (size_t i = 0; i < r; ++i)
+      if (!done[i] && d[i] < kInfinity && (u == r || d[i] < d[u])) u = i;
+    if (u == r) break;
+    done[u] = 1;
+    for (size_t w = 0; w < r; ++w) {
+      const double len = rr_[u * r + w];
+      if (!done[w] && len < kInfinity && d[u] + len < d[w]) {
+        d[w] = d[u] + len;
+        pred[w] = static_cast<int>(u);
+      }
+    }
+  }
+  int last = -1;
+  double best = kInfinity;
+  for (size_t i = 0; i < r; ++i) {
+    const double total = d[i] + dist(v_[reflex_[i]], t.p);
+    if (total < best && visible(corner_site(reflex_[i]), t)) {
+      best = total;
+      last = static_cast<int>(i);
+    }
+  }
+  if (last < 0) return {};
+  Polyline out{t.p};
+  for (int i = last; i >= 0; i = pred[i])
+    if (v_[reflex_[i]] != out.back()) out.push_back(v_[reflex_[i]]);
+  if (out.back() != s.p) out.push_back(s.p);
+  std::reverse(out.begin(), out.end());
   return out;
 }
 

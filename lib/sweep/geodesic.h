@@ -65,12 +65,18 @@ class Geodesic {
   Site source_site(int a, const Source& source, const Point2& p) const;
 
   // The geodesics themselves, as polylines in the local frame.
+  // From e_a to s (starts on e_a); empty if no path exists (s outside P).
   Polyline path_to(int a, const Site& s) const;
+  // A point of P as a site: owned by the edge it lies on (within 1e-9 of its coordinates'
+  // magnitude, then projected onto it) when there is exactly one, else free.
+  Site locate(const Point2& p) const;
+  // Between two sites, from s to t (one point if they coincide); empty if none exists.
+  Polyline path_between_points(const Site& s, const Site& t) const;
   Polyline path_between(int a, int b) const;
 
  private:
   bool in_wedge(int k, const Point2& t) const;
-  bool side_ok(const Site& s, const Point2& t) const;
+  bool side_ok(const Site& s, const Site& other) const;
   bool passes_through_ok(int k, const Point2& a, const Point2& b) const;
   void build_reflex_graph();
   void build_edge_fields();

@@ -4,73 +4,82 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <string>
+
+#include "core/error.h"
+#include "sweep/hausdorff.h"
 
 namespace gs::sweep {
 namespace {
 
 double dist(const Point2& a, const Point2& b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); }
 
-double point_segment(const Point2& p, const Point2& a, const Point2& b) {
-  double dx = b.x() - a.x(), dy = b.y() - a.y(), l2 = dx * dx + dy * dy;
-  double t = l2 > 0 ? std::clamp(((p.x() - a.x()) * dx + (p.y() - a.y()) * dy) / l2, 0.0, 1.0) : 0.0;
-  return std::hypot(p.x() - a.x() - t * dx, p.y() - a.y() - t * dy);
+Point2 lerp(const Point2& a, const Point2& b, double t) {
+  return Point2(a.x() + t * (b.x() - a.x()), a.y() + t * (b.y() - a.y()));
 }
 
-double point_polyline(const Point2& p, const Polyline& l) {
-  if (l.size() == 1) return dist(p, l[0]);
-  double best = kInfinity;
-  for (size_t i = 0; i + 1 < l.size(); ++i) best = std::min(best, point_segment(p, l[i], l[i + 1]));
-  return best;
+Polyline reversed(Polyline l) {
+  std::reverse(l.begin(), l.end());
+  return l;
 }
 
-double directed(const Polyline& a, const Polyline& b, double spacing) {
-  double worst = 0;
-  for (size_t i = 0; i < a.size(); ++i) {
-    worst = std::max(worst, point_polyline(a[i], b));
-    if (i + 1 == a.size()) break;
-    int m = static_cast<int>(std::ceil(dist(a[i], a[i + 1]) / spacing));
-    for (int k = 1; k < m; ++k) {
-      double t = static_cast<double>(k) / m;
-      Point2 p(a[i].x() + t * (a[i + 1].x() - a[i].x()), a[i].y() + t * (a[i + 1].y() - a[i].y()));
-      worst = std::max(worst, point_polyline(p, b));
-    }
-  }
-  return worst;
-}
-
+// `first` followed by `second` walked backwards (both end at the same point).
 Polyline join(Polyline first, const Polyline& second_reversed) {
   for (auto it = second_reversed.rbegin(); it != second_reversed.rend(); ++it)
     if (first.empty() || *it != first.back()) first.push_back(*it);
   return first;
 }
 
-// Samples a continuous family of lines at parameters 0 = t_0 < … < t_m = 1 such that neighbours
-// are within delta; halving until they are (the family is continuous, so this ends).
-std::vector<std::pair<double, Polyline>> discretise(const std::function<Polyline(double)>& line, double delta) {
-  std::vector<std::pair<double, Polyline>> out{{0.0, line(0)}};
-  double t = 0, dt = 0.25;
-  const double spacing = delta / 8;
+// The point at arc length s along l.
+Point2 along(const Polyline& l, double s) {
+  for (size_t i = 0; i + 1 < l.size(); ++i) {
+    const double len = dist(l[i], l[i + 1]);
+    if (s <= len) return lerp(l[i], l[i + 1], len > 0 ? s / len : 0);
+    s -= len;
+  }
+  return l.back();
+}
+
+// A continuous family of configurations (the lines that move in one phase, always the same
+// number, the i-th line of one configuration following the i-th of the next).
+using Family = std::function<std::vector<Polyline>(double)>;
+
+double step_distance(const std::vector<Polyline>& a, const std::vector<Polyline>& b, double tolerance) {
+  double worst = 0;
+  for (size_t i = 0; i < a.size(); ++i) worst = std::max(worst, hausdorff_bound(a[i], b[i], tolerance).upper);
+  return worst;
+}
+
+// Samples the family at 0 = t_0 < t_1 < … < t_m = 1 so that the *certified* Hausdorff distance
+// between corresponding lines of neighbours is at most delta (which bounds the distance between
+// whole configurations: lines that do not move are shared). The step length adapts to the
+// distance actually measured, so a line that moves by D metres takes about D / (0.75 delta)
+// steps. A family that is not continuous cannot be sampled: the step shrinks below 1e-12 and
+// the motion fails loudly instead of emitting a jump.
+std::vector<std::vector<Polyline>> discretise(const Family& family, double delta, const std::string& where) {
+  std::vector<std::vector<Polyline>> out{family(0)};
+  const double tolerance = 0.02 * delta, target = 0.75 * delta;
+  double t = 0, dt = 1;
   while (t < 1) {
-    double next = std::min(1.0, t + dt);
-    Polyline l = line(next);
-    // A family that jumps (a geodesic switching sides of a reflex corner) would otherwise halve
-    // forever; below 1e-4 of the move the jump is accepted and shows up in the invariant tests.
-    if (hausdorff(out.back().second, l, spacing) > delta && next - t > 1e-4) {
-      dt *= 0.5;
+    const double next = std::min(1.0, t + dt);
+    std::vector<Polyline> lines = family(next);
+    const double h = step_distance(out.back(), lines, tolerance);
+    if (h > delta) {
+      if (next - t < 1e-12)
+        throw Error("sweep motion: the lines of " + where + " jump by " + std::to_string(h) + " m at t = " +
+                    std::to_string(t) + " (line step " + std::to_string(delta) + " m)");
+      dt = (next - t) * std::clamp(target / h, 0.05, 0.5);
       continue;
     }
-    out.push_back({next, std::move(l)});
+    out.push_back(std::move(lines));
+    const double taken = next - t;
     t = next;
-    dt = std::min(dt * 2, 0.25);
+    dt = taken * (h > 0 ? std::clamp(target / h, 0.5, 4.0) : 4.0);
   }
   return out;
 }
 
 }  // namespace
-
-double hausdorff(const Polyline& a, const Polyline& b, double spacing) {
-  return std::max(directed(a, b, spacing), directed(b, a, spacing));
-}
 
 double polyline_length(const Polyline& l) {
   double s = 0;
@@ -82,7 +91,7 @@ std::vector<SweepStep> sweep_motion(const CostModel& costs, int root, const std:
                                     double delta) {
   const Geodesic& geo = costs.geodesic();
   std::vector<SweepStep> steps;
-  // Waiting lines, one per non-empty gap, keyed by the gap's first edge.
+  // Waiting lines, one per gap that has a line, keyed by the gap's first edge.
   std::map<int, Polyline> waiting;
   auto emit = [&](int event, const std::vector<Polyline>& moving) {
     SweepStep s;
@@ -91,92 +100,97 @@ std::vector<SweepStep> sweep_motion(const CostModel& costs, int root, const std:
     for (const auto& l : moving) s.lines.push_back({l, costs.cost_of_length(polyline_length(l))});
     steps.push_back(std::move(s));
   };
+  // A phase in which nothing moves (p already on the old line, halves already shortest) adds no
+  // step.
+  auto emit_all = [&](int event, const std::vector<std::vector<Polyline>>& configurations) {
+    if (configurations.size() == 2 && configurations[0] == configurations[1]) return;
+    for (size_t k = 1; k < configurations.size(); ++k) emit(event, configurations[k]);
+  };
+  auto path = [&](int from, const Site& s, const char* what) {
+    Polyline l = geo.path_to(from, s);
+    if (l.empty())
+      throw Error(std::string("sweep motion: no path from edge ") + std::to_string(from) + " to " + what);
+    return l;
+  };
   for (size_t ei = 0; ei < events.size(); ++ei) {
     const SplitEvent& e = events[ei];
     const int a = e.left, b = e.right, o = e.edge;
-    double tp = geo.foot(o, e.split_point);
-    Site ps = geo.edge_site(o, tp);
+    const std::string where = "split " + std::to_string(ei) + " (edge " + std::to_string(o) + ")";
+    const double tp = geo.foot(o, e.split_point);
+    const Site ps = geo.edge_site(o, tp);
     Polyline start;
-    if (a == b) {
-      // The root's zero-length line sits where the geodesic to the split point leaves e_root.
-      start = {geo.path_to(root, ps).front()};
+    if (ei == 0) {
+      // L(1): the root's zero-length line, where the geodesic to the split point leaves e_root.
+      start = {path(root, ps, "the first split point").front()};
+      waiting.clear();
+      SweepStep first;
+      first.event = -1;
+      first.lines.push_back({start, 0.0});
+      steps.push_back(std::move(first));
     } else {
       start = waiting.at(a);
       waiting.erase(a);
     }
-    // q(t) runs from the point of the old line nearest to p (that p sees) straight to p; if p sees
-    // none of it, q follows the geodesic from e_a to p instead.
+    // Push: q runs along a track from a point q0 of the old line to p. Any geodesic from a point
+    // of a geodesic line meets that line only at its start (geodesics are unique), so the track
+    // stays on the contaminated side. q0 is the nearest inner point of the line that sees p (a
+    // straight track), else the line's middle with the geodesic to p; a one-point line is q0.
     Polyline track;
     {
       Point2 best = start.front();
       double bd = kInfinity;
-      const int samples = 64;
-      // The ends of the old line lie on e_a and e_b; a free point there could see out of P, so
-      // only its inner points are candidates (a one-point root line has none: geodesic track).
+      const int samples = 32;
       for (size_t i = 0; i + 1 < start.size(); ++i) {
-        const Point2& u = start[i];
-        const Point2& w = start[i + 1];
+        const Point2 &u = start[i], &w = start[i + 1];
         for (int k = i == 0 ? 1 : 0; k <= (i + 2 == start.size() ? samples - 1 : samples); ++k) {
-          double t = static_cast<double>(k) / samples;
-          Point2 q(u.x() + t * (w.x() - u.x()), u.y() + t * (w.y() - u.y()));
-          double d = dist(q, ps.p);
-          if (d < bd && geo.visible(Site{q}, ps)) {
+          const Point2 q = lerp(u, w, static_cast<double>(k) / samples);
+          const double d = dist(q, ps.p);
+          if (d < bd && geo.visible(geo.locate(q), ps)) {
             bd = d;
             best = q;
           }
         }
       }
-      track = bd < kInfinity ? Polyline{best, ps.p} : geo.path_to(a, ps);
+      if (bd < kInfinity) {
+        track = {best, ps.p};
+      } else {
+        const Point2 q0 = start.size() == 1 ? start[0] : along(start, 0.5 * polyline_length(start));
+        track = geo.path_between_points(geo.locate(q0), ps);
+        if (track.empty()) throw Error("sweep motion: " + where + ": the split point is not reachable");
+      }
     }
     const double track_len = polyline_length(track);
-    auto q_at = [&](double t) {
-      double want = t * track_len;
-      for (size_t i = 0; i + 1 < track.size(); ++i) {
-        double l = dist(track[i], track[i + 1]);
-        if (want <= l || i + 2 == track.size()) {
-          double s = l > 0 ? std::min(1.0, want / l) : 0;
-          return Point2(track[i].x() + s * (track[i + 1].x() - track[i].x()),
-                        track[i].y() + s * (track[i + 1].y() - track[i].y()));
-        }
-        want -= l;
-      }
-      return track.back();
+    const bool doubled = a == b;  // the root's line runs out along the geodesic and back
+    auto through = [&](const Site& q) {
+      Polyline la = path(a, q, "a point of the moving line");
+      return join(la, doubled ? la : path(b, q, "a point of the moving line"));
     };
-    auto pushing = [&](double t) {
-      if (t >= 1) return join(geo.path_to(a, ps), geo.path_to(b, ps));
-      if (t <= 0) return start;
-      Site q{q_at(t)};
-      return join(geo.path_to(a, q), geo.path_to(b, q));
+    // (With p on the old line the track is a point; the family then only checks that the line
+    // through p is the old line.)
+    Family pushing = [&](double t) -> std::vector<Polyline> {
+      if (t <= 0) return {start};
+      if (t >= 1 || track_len == 0) return {through(ps)};
+      return {through(geo.locate(along(track, t * track_len)))};
     };
-    auto moving = discretise(pushing, delta);
-    for (size_t k = 1; k < moving.size(); ++k) emit(static_cast<int>(ei), {moving[k].second});
-    // Relaxation: the end on e_o slides along e_o to where the shortest lines touch it.
-    auto relax_target = [&](int from) {
-      Polyline l = geo.path_between(from, o);
-      return geo.foot(o, l.back());  // path_between runs from e_from to e_o
+    emit_all(static_cast<int>(ei), discretise(pushing, delta, where));
+    // Relax: the two halves slide their ends along e_o from p to where shortest(e_a, e_o) and
+    // shortest(e_o, e_b) touch it. A half whose gap is empty (e_a next to e_o) shrinks into the
+    // shared corner and is then dropped: a zero-length line guards nothing.
+    auto target = [&](int from) { return geo.foot(o, geo.path_between(from, o).back()); };
+    const double ta = target(a), tb = target(b);
+    Family relaxing = [&](double t) -> std::vector<Polyline> {
+      const double sa = t >= 1 ? ta : tp + t * (ta - tp), sb = t >= 1 ? tb : tp + t * (tb - tp);
+      return {path(a, geo.edge_site(o, sa), "the split edge"), reversed(path(b, geo.edge_site(o, sb), "the split edge"))};
     };
+    auto relax = discretise(relaxing, delta, where);
+    emit_all(static_cast<int>(ei), relax);
     const bool left_gap = geo.wrap(a + 1) != o, right_gap = geo.wrap(o + 1) != b;
-    const double ta = relax_target(a), tb = relax_target(b);
-    auto relaxing = [&](double t) {
-      Polyline la = geo.path_to(a, geo.edge_site(o, tp + t * (ta - tp)));
-      Polyline lb = geo.path_to(b, geo.edge_site(o, tp + t * (tb - tp)));
-      // Both halves as one polyline through e_o keeps the Hausdorff test over the whole move.
-      return join(la, lb);
-    };
-    auto relax = discretise(relaxing, delta);
-    for (size_t k = 1; k < relax.size(); ++k) {
-      std::vector<Polyline> halves;
-      const double t = relax[k].first;
-      if (left_gap) halves.push_back(geo.path_to(a, geo.edge_site(o, tp + t * (ta - tp))));
-      if (right_gap) {
-        Polyline lb = geo.path_to(b, geo.edge_site(o, tp + t * (tb - tp)));
-        std::reverse(lb.begin(), lb.end());
-        halves.push_back(lb);
-      }
-      emit(static_cast<int>(ei), halves);
-    }
-    if (left_gap) waiting[a] = geo.path_between(a, o);
-    if (right_gap) waiting[o] = geo.path_between(o, b);
+    const Polyline &la = relax.back()[0], &lb = relax.back()[1];
+    for (const auto* l : {&la, &lb})
+      if ((l == &la ? !left_gap : !right_gap) && polyline_length(*l) > 1e-9 * (1 + polyline_length(start)))
+        throw Error("sweep motion: " + where + ": a line of an empty gap does not vanish");
+    if (left_gap) waiting[a] = la;
+    if (right_gap) waiting[o] = lb;
   }
   emit(-1, {});
   return steps;

@@ -8,8 +8,6 @@
 
 namespace gs::sweep {
 
-// Directed Hausdorff distances both ways, on polylines sampled every `spacing` metres.
-double hausdorff(const Polyline& a, const Polyline& b, double spacing);
 double polyline_length(const Polyline& l);
 
 // L(1..T): per split, the line of the gap pushes forward to the split point through geodesics

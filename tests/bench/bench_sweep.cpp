@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sweep/sweep.h"
+#include "testing/sweep_maps.h"
 #include "testing/sweep_polygons.h"
 
 namespace {
@@ -25,7 +26,7 @@ struct Row {
   size_t max_profiles;
 };
 
-// Benchmarks one polygon; the lead adds Freiburg's bridged polygon through this function.
+// Benchmarks one polygon (motion off).
 Row bench_polygon(const gs::BridgedPolygon& polygon, double sensor_range = 4.2) {
   gs::sweep::SweepOptions o;
   o.sensor_range = sensor_range;
@@ -66,5 +67,24 @@ int main(int argc, char** argv) {
     sx += x; sy += y; sxx += x * x; sxy += x * y; ++m;
   }
   if (m >= 2) std::printf("fitted growth exponent: time ~ n^%.2f\n", (m * sxy - sx * sy) / (m * sxx - sx * sx));
+  // The bundled maps' simplified polygons (load_map + polygonize + simplify, as the tools do),
+  // with the motion on: its step count T and its share of the time.
+  for (const char* name : {"corridor", "town", "freiburg"}) {
+    auto map = gs::testing::sweep_map(name);
+    if (!map) {
+      std::printf("%s: map data not present, skipped\n", name);
+      continue;
+    }
+    Row r = bench_polygon(map->polygon, map->sensor_range);
+    gs::sweep::SweepOptions o;
+    o.sensor_range = map->sensor_range;
+    o.delta = map->delta;
+    auto t0 = std::chrono::steady_clock::now();
+    gs::SweepPlan plan = gs::sweep::plan_sweep(map->polygon, o);
+    double with_motion = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("%s: %d edges, cost %.3f, %.3f s without motion, %.3f s with motion, T = %zu steps, peak RSS %.1f MB\n",
+                name, r.edges, r.cost, r.seconds, with_motion, plan.steps.size(), peak_rss_mb());
+    std::fflush(stdout);
+  }
   return 0;
 }

@@ -12,11 +12,11 @@ file(GLOB map_files ${PROJECT_SOURCE_DIR}/maps/*/map.json ${PROJECT_SOURCE_DIR}/
 add_test(NAME schema_bundled_maps COMMAND ${DEBIAN_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/validate-json ${map_files})
 set_tests_properties(schema_bundled_maps PROPERTIES LABELS schema)
 
-# The whole chain on a map: every output validated against its schema and compared with
-# tests/golden/<map>/ by meaning. The corridors are small enough for every run.
-foreach(map corridor corridor-grooves)
-  add_test(NAME pipeline_${map}
-           COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/pipeline_test.sh ${PROJECT_SOURCE_DIR} ${GS_BIN}
-                   ${CMAKE_BINARY_DIR}/pipeline ${map})
-  set_tests_properties(pipeline_${map} PROPERTIES LABELS pipeline TIMEOUT 900 RESOURCE_LOCK pipeline_${map})
+# Every bundled map (and Freiburg, which has no golden files: it is validated only) through the
+# stages listed in tests/golden/FILES, compared with tests/golden/<map>/.
+foreach(map corridor corridor-grooves town freiburg)
+  add_test(NAME golden_${map}
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/golden_test.sh ${PROJECT_SOURCE_DIR} ${GS_BIN}
+                   ${CMAKE_BINARY_DIR}/golden ${map})
+  set_tests_properties(golden_${map} PROPERTIES LABELS golden TIMEOUT 900)
 endforeach()

@@ -1,14 +1,18 @@
-// Motion invariants (DESIGN §4): lines inside P, consecutive configurations within δ, the sweep
-// ends with nothing left to guard.
+// Motion invariants (DESIGN §4): lines inside P, consecutive configurations within δ, steps of
+// reasonable length, the sweep ends with nothing left to guard. On the seeded families and on
+// the bundled maps' simplified polygons (the cleared-region test is in test_cleared.cpp).
 #include <gtest/gtest.h>
 
 #include <CGAL/Polygon_2_algorithms.h>
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
+#include "sweep/hausdorff.h"
 #include "sweep/motion.h"
 #include "sweep/sweep.h"
+#include "sweep_test_util.h"
 #include "testing/sweep_polygons.h"
 
 namespace gs::sweep {
@@ -29,21 +33,17 @@ bool inside(const BridgedPolygon& poly, const Point2& p) {
   return false;
 }
 
-std::vector<Point2> samples(const SweepStep& s, double spacing) {
-  std::vector<Point2> out;
-  for (const auto& l : s.lines) {
-    out.push_back(l.points.front());
-    for (size_t i = 0; i + 1 < l.points.size(); ++i) {
-      const Point2 &a = l.points[i], &b = l.points[i + 1];
-      int m = std::max(1, static_cast<int>(std::ceil(std::hypot(b.x() - a.x(), b.y() - a.y()) / spacing)));
-      for (int k = 1; k <= m; ++k)
-        out.emplace_back(a.x() + (b.x() - a.x()) * k / m, a.y() + (b.y() - a.y()) * k / m);
-    }
+std::vector<Point2> samples(const Polyline& l, double spacing) {
+  std::vector<Point2> out{l.front()};
+  for (size_t i = 0; i + 1 < l.size(); ++i) {
+    const Point2 &a = l[i], &b = l[i + 1];
+    int m = std::max(1, static_cast<int>(std::ceil(std::hypot(b.x() - a.x(), b.y() - a.y()) / spacing)));
+    for (int k = 1; k <= m; ++k) out.emplace_back(a.x() + (b.x() - a.x()) * k / m, a.y() + (b.y() - a.y()) * k / m);
   }
   return out;
 }
 
-double to_step(const Point2& p, const SweepStep& s) {
+double to_lines(const Point2& p, const SweepStep& s) {
   double best = 1e300;
   for (const auto& l : s.lines) {
     if (l.points.size() == 1) best = std::min(best, std::hypot(p.x() - l.points[0].x(), p.y() - l.points[0].y()));
@@ -52,47 +52,155 @@ double to_step(const Point2& p, const SweepStep& s) {
   return best;
 }
 
-// Known gap (see docs/sweep.md): the δ invariant does not hold yet — the moving line can still
-// jump (by up to a few metres) when q(t) passes a reflex corner — so that check runs only on
-// request (--gtest_also_run_disabled_tests).
-void check_motion(bool check_inside, bool check_delta) {
-  int plans = 0, steps = 0;
+bool zero_length(const Polyline& l) { return polyline_length(l) == 0; }
+
+// The test's own measure, independent of sweep/hausdorff: sampled points of every
+// positive-length line of one configuration to the nearest line of the other, both ways. A lower
+// bound of the true distance, so it must not exceed δ.
+double sampled_distance(const SweepStep& a, const SweepStep& b, double spacing) {
+  double h = 0;
+  for (const auto& [from, to] : {std::make_pair(&a, &b), std::make_pair(&b, &a)})
+    for (const auto& l : from->lines)
+      if (!zero_length(l.points))
+        for (const auto& q : samples(l.points, spacing)) h = std::max(h, to_lines(q, *to));
+  return h;
+}
+
+std::vector<Polyline> lines_of(const SweepStep& s) {
+  std::vector<Polyline> out;
+  for (const auto& l : s.lines) out.push_back(l.points);
+  return out;
+}
+
+struct Checked {
+  int steps = 0, short_steps = 0;
+  double worst = 0;  // largest certified step distance / δ
+};
+
+// Every invariant for one plan. `inside_spacing` 0 skips the inside test; it then runs only on
+// lines that changed from the previous step when `changed_only`.
+Checked check_plan(const BridgedPolygon& p, const SweepPlan& plan, double delta, const std::string& what,
+                   double inside_spacing, bool changed_only) {
+  Checked c;
+  EXPECT_FALSE(plan.steps.empty()) << what;
+  if (plan.steps.empty()) return c;
+  // L(1) is the root's zero-length line, L(T) holds nothing.
+  EXPECT_EQ(plan.steps.front().lines.size(), 1u) << what;
+  if (!plan.steps.front().lines.empty()) {
+    EXPECT_TRUE(zero_length(plan.steps.front().lines[0].points)) << what;
+  }
+  EXPECT_TRUE(plan.steps.back().lines.empty()) << what;
+  for (size_t t = 0; t < plan.steps.size(); ++t) {
+    const auto& s = plan.steps[t];
+    for (const auto& l : s.lines) {
+      EXPECT_GE(l.cost, 0);
+      if (inside_spacing <= 0) continue;
+      if (changed_only && t > 0) {
+        bool old = false;
+        for (const auto& m : plan.steps[t - 1].lines) old = old || m.points == l.points;
+        if (old) continue;
+      }
+      for (const auto& q : samples(l.points, inside_spacing)) {
+        EXPECT_TRUE(inside(p, q)) << what << " step " << t << " (" << q.x() << ", " << q.y() << ")";
+        if (!inside(p, q)) return c;
+      }
+    }
+    if (t == 0) continue;
+    const auto& prev = plan.steps[t - 1];
+    DistanceBound d = configuration_distance(lines_of(prev), lines_of(s), 1e-3 * delta);
+    EXPECT_LE(d.upper, delta * (1 + 1e-9)) << what << " step " << t << " event " << s.event;
+    double sampled = sampled_distance(prev, s, delta / 64);
+    EXPECT_LE(sampled, delta * (1 + 1e-9)) << what << " step " << t << " event " << s.event;
+    c.worst = std::max(c.worst, d.upper / delta);
+    if (d.upper < 0.1 * delta) ++c.short_steps;
+    ++c.steps;
+  }
+  // Adaptive steps: only the last, truncated step of a phase (two phases per split), a phase that
+  // hardly moves, and the final vanishing may be short; uniform tiny steps would be many more.
+  EXPECT_LE(c.short_steps, 3 * static_cast<int>(plan.events.size()) + 2) << what;
+  return c;
+}
+
+TEST(Hausdorff, BoundsContainDenseSampling) {
+  std::mt19937 gen(77);
+  std::uniform_real_distribution<double> u(0, 10);
+  double worst_gap = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    Polyline a, b;
+    for (int k = 0; k < 2 + trial % 5; ++k) a.emplace_back(u(gen), u(gen));
+    for (int k = 0; k < 1 + trial % 4; ++k) b.emplace_back(u(gen), u(gen));
+    const double tol = 1e-3;
+    DistanceBound d = hausdorff_bound(a, b, tol);
+    // Dense sampling at spacing s: sampled ≤ exact ≤ sampled + s/2 (the distance is 1-Lipschitz).
+    const double s = 1e-3;
+    double sampled = 0;
+    for (const auto& [x, y] : {std::make_pair(&a, &b), std::make_pair(&b, &a)})
+      for (const auto& q : samples(*x, s)) sampled = std::max(sampled, point_to_lines(q, {y}));
+    EXPECT_GE(d.upper + 1e-12, sampled) << trial;
+    EXPECT_LE(d.lower, sampled + s / 2 + 1e-12) << trial;
+    EXPECT_LE(d.upper - d.lower, tol + 1e-12) << trial;
+    worst_gap = std::max(worst_gap, d.upper - sampled);
+  }
+  // Symmetric and zero on itself.
+  Polyline l{{0, 0}, {3, 0}, {3, 4}};
+  EXPECT_EQ(hausdorff_bound(l, l, 1e-6).upper, 0);
+  EXPECT_NEAR(hausdorff_bound(l, {{0, 1}, {3, 1}}, 1e-9).upper, 3, 1e-6);
+  std::printf("hausdorff: upper − dense sample ≤ %.2g m\n", worst_gap);
+}
+
+TEST(Hausdorff, ZeroLengthLinesMayAppearAndVanish) {
+  std::vector<Polyline> before{{{0, 0}, {1, 0}}, {{5, 5}}}, after{{{0, 0.2}, {1, 0.2}}};
+  EXPECT_NEAR(configuration_distance(before, after, 1e-9).upper, 0.2, 1e-6);
+  // ... but a line of positive length may not.
+  before.push_back({{5, 5}, {5, 6}});
+  EXPECT_GT(configuration_distance(before, after, 1e-9).lower, 5);
+}
+
+TEST(Motion, FamiliesWithinDeltaInsideAndEnding) {
+  int plans = 0, steps = 0, short_steps = 0;
+  double worst = 0;
   for (const char* f : {"random", "orthogonal", "comb", "spiral", "star"}) {
-    for (int seed = 1; seed <= 2; ++seed) {
+    for (int seed = 1; seed <= 6; ++seed) {
       BridgedPolygon p = testing::polygon_family(f, 6 + 2 * seed, 4242 + seed);
       SweepOptions o;
       o.sensor_range = 1.0;
       o.delta = 0.5;
       SweepPlan plan = plan_sweep(p, o);
-      ASSERT_FALSE(plan.steps.empty());
-      for (size_t t = 0; t < plan.steps.size(); ++t) {
-        const auto& s = plan.steps[t];
-        if (check_inside)
-          for (const auto& q : samples(s, 0.05)) ASSERT_TRUE(inside(p, q)) << f << " seed " << seed << " step " << t;
-        for (const auto& l : s.lines) EXPECT_GE(l.cost, 0);
-        if (t == 0 || !check_delta) continue;
-        // Hausdorff distance between the configurations, both ways, on sampled lines.
-        const auto& prev = plan.steps[t - 1];
-        if (prev.lines.empty() || s.lines.empty()) continue;
-        double h = 0;
-        for (const auto& q : samples(s, 0.02)) h = std::max(h, to_step(q, prev));
-        for (const auto& q : samples(prev, 0.02)) h = std::max(h, to_step(q, s));
-        EXPECT_LE(h, o.delta + 0.03) << f << " seed " << seed << " step " << t << " event " << s.event;
-      }
-      // Everything is cleared at the end: no line is left to hold.
-      EXPECT_TRUE(plan.steps.back().lines.empty()) << f << " seed " << seed;
-      // At most as many UAVs on the lines of any step (in real cost) as the sweep's cost plus
-      // the cost of the motion's geodesic detours.
+      Checked c = check_plan(p, plan, o.delta, std::string(f) + " seed " + std::to_string(seed), 0.05, false);
       ++plans;
-      steps += static_cast<int>(plan.steps.size());
+      steps += c.steps;
+      short_steps += c.short_steps;
+      worst = std::max(worst, c.worst);
     }
   }
-  std::printf("motion: %d plans, %d steps\n", plans, steps);
+  std::printf("motion: %d plans, %d steps (%d shorter than δ/10), largest step %.3f δ\n", plans, steps,
+              short_steps, worst);
 }
 
-TEST(Motion, LinesInsidePolygonAndSweepEnds) { check_motion(true, false); }
-// Known gap, reported: some consecutive configurations jump.
-TEST(Motion, DISABLED_ConsecutiveConfigurationsWithinDelta) { check_motion(false, true); }
+TEST(Motion, BridgedSquareWithinDelta) {
+  BridgedPolygon p = testing::square_with_bridged_hole(10, 4);
+  SweepOptions o;
+  o.sensor_range = 1.0;
+  o.delta = 0.5;
+  check_plan(p, plan_sweep(p, o), o.delta, "bridged square", 0.05, false);
+}
+
+class MapMotion : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(MapMotion, WithinDeltaInsideAndEnding) {
+  const test::MapPlan* m = test::map_plan(GetParam());
+  if (!m) GTEST_SKIP() << "no Freiburg data beside the checkout";
+  Checked c = check_plan(m->map.polygon, m->plan, m->map.delta, GetParam(), 0.25, true);
+  std::printf("%s: %zu edges, T = %zu steps, %zu splits, largest step %.3f δ, plan_sweep %.2f s\n", GetParam(),
+              m->map.polygon.size(), m->plan.steps.size(), m->plan.events.size(), c.worst, m->seconds);
+}
+
+INSTANTIATE_TEST_SUITE_P(Maps, MapMotion, ::testing::Values("corridor", "corridor-grooves", "town", "freiburg"),
+                         [](const auto& info) {
+                           std::string s = info.param;
+                           std::replace(s.begin(), s.end(), '-', '_');
+                           return s;
+                         });
 
 }  // namespace
 }  // namespace gs::sweep
