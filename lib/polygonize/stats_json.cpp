@@ -13,7 +13,6 @@ Json stats_json(const PolygonizeStats& s) {
   j["pinches_split"] = s.pinches_split;
   j["e_cells_outside"] = s.e_cells_outside;
   j["other_cells_inside"] = s.other_cells_inside;
-  j["seconds_alpha"] = s.seconds_alpha;
   return j;
 }
 
