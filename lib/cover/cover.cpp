@@ -22,6 +22,14 @@ std::string fmt(double v) {
 
 std::string prefix(const std::string& where) { return where.empty() ? "" : where + ": "; }
 
+// A line of zero length: every vertex equals the first (see cover.h, "Zero-length lines").
+bool zero_length(const Polyline& line) {
+  if (line.empty()) return false;  // rasterize_line reports it
+  for (const Point2& p : line)
+    if (!(p.x() == line.front().x() && p.y() == line.front().y())) return false;
+  return true;
+}
+
 // Appends the cells segment a → b passes through (grid coordinates: x = column, y = row, both
 // continuous), without its first cell, which the caller already has.
 void traverse(double ax, double ay, double bx, double by, double arc0, double length,
@@ -140,10 +148,15 @@ PoseSet cover_sweep(const visibility::DetectionSets& sets, const SweepPlan& swee
         PoseStep& out = result.steps[t];
         const SweepStep& step = sweep.steps[t];
         std::vector<Cell> chosen;
+        // Zero-length lines guard nothing (their gap is empty, cost 0) and get no pose, unless
+        // the step has nothing else (L(1), the root: the team gathers there).
+        const bool all_zero = std::all_of(step.lines.begin(), step.lines.end(),
+                                          [](const SweepLine& l) { return zero_length(l.points); });
         for (size_t l = 0; l < step.lines.size(); ++l) {
           auto cells = rasterize_line(step.lines[l].points, terrain.geo, terrain.height.cols,
                                       terrain.height.rows,
                                       "sweep step " + std::to_string(t) + ", line " + std::to_string(l));
+          if (!all_zero && zero_length(step.lines[l].points)) continue;
           for (const Cell& c : cover_line(sets, cells)) {
             if (std::find(chosen.begin(), chosen.end(), c) != chosen.end()) continue;
             chosen.push_back(c);

@@ -23,6 +23,14 @@
 // least one cell: the walk never stalls and no free cell is left out — a cell nothing else sees
 // gets a UAV straight above it.
 //
+// Zero-length lines. A line whose vertices all coincide (a half that has shrunk into a corner
+// between two reached edges, or a line about to grow from a boundary point) has an empty gap
+// behind it and costs 0 UAVs (DESIGN §4): it gets no pose when its step has a line of positive
+// length. Covering it would cost a UAV for nothing and, worse, lets the assignment pull a UAV off
+// a real line to that point while a distant idle UAV flies in to replace it, leaving the line open
+// for the whole transfer (the corridor plan failed verification this way). A step whose lines all
+// have zero length (L(1), the root) keeps their poses, so the team gathers at the root.
+//
 // Poses. A pose is at the centre of its cell, z = h(cell) + h_r, Pose::line = the line's index in
 // its step. P(t) is the union over the lines of step t in line order; a cell already chosen by an
 // earlier line of the same step is not added twice (one UAV serves both). team_size = max |P(t)|.

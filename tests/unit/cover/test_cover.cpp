@@ -97,8 +97,13 @@ size_t expect_covered(const Terrain25D& t, const gs::SweepPlan& plan, const gs::
       EXPECT_GE(p.line, 0);
       EXPECT_LT(p.line, static_cast<int>(plan.steps[s].lines.size()));
     }
+    // Zero-length lines need no pose unless the whole step is made of them (cover.h).
+    auto zero = [](const gs::SweepLine& l) {
+      return std::all_of(l.points.begin(), l.points.end(), [&](const Point2& p) { return p == l.points.front(); });
+    };
+    const bool all_zero = std::all_of(plan.steps[s].lines.begin(), plan.steps[s].lines.end(), zero);
     for (const auto& line : plan.steps[s].lines)
-      for (auto [col, row] : sampled_cells(t, line.points)) {
+      for (auto [col, row] : (!all_zero && zero(line)) ? std::set<std::pair<int, int>>{} : sampled_cells(t, line.points)) {
         Cell q{col, row};
         if (!gs::traversable(t.terrain[q])) continue;
         ++checked;
@@ -313,6 +318,28 @@ TEST(CoverSweep, PosesOfOneStepAreDistinctAndTeamSizeIsTheLargestStep) {
   EXPECT_EQ(poses.steps[1].poses.size(), 1u);
   EXPECT_TRUE(poses.steps[2].poses.empty());
   EXPECT_EQ(poses.team_size, 5);
+  expect_covered(t, plan, poses, sensing());
+}
+
+// A zero-length line (a half shrunk into a corner, cost 0) guards nothing: it must not cost a UAV
+// when its step has a real line, but L(1), the root's zero-length line alone, still gets its pose.
+TEST(CoverSweep, ZeroLengthLinesGetNoPoseBesideARealLine) {
+  Terrain25D t = gs::testing::flat_terrain(300, 100);
+  gs::SweepPlan plan;
+  const Point2 corner = world(t, 280.5, 90.5);
+  gs::Polyline real{world(t, 10.5, 50.5), world(t, 40.5, 50.5)};  // 4.5 m: one pose
+  plan.steps.push_back({{{{corner}, 0}}, -1});                        // the root alone
+  plan.steps.push_back({{{real, 0.7}, {{corner, corner}, 0}}, 0});   // a real line and a point
+  plan.steps.push_back({{{{corner}, 0}, {real, 0.7}}, 0});
+  auto poses = gs::cover::cover_sweep(t, plan, sensing(), {});
+  ASSERT_EQ(poses.steps.size(), 3u);
+  ASSERT_EQ(poses.steps[0].poses.size(), 1u);
+  EXPECT_NEAR(poses.steps[0].poses[0].position.x, corner.x(), 1e-9);
+  ASSERT_EQ(poses.steps[1].poses.size(), 1u);
+  EXPECT_EQ(poses.steps[1].poses[0].line, 0);
+  ASSERT_EQ(poses.steps[2].poses.size(), 1u);
+  EXPECT_EQ(poses.steps[2].poses[0].line, 1);
+  EXPECT_EQ(poses.team_size, 1);
   expect_covered(t, plan, poses, sensing());
 }
 
