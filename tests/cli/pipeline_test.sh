@@ -7,7 +7,7 @@ out=$work/$map
 rm -rf "$out"
 mkdir -p "$work"
 cd "$src"
-make -s -f Makefile.pipeline MAP=maps/$map OUT="$out" BIN="$bin"
+make -s -f Makefile.pipeline MAP=maps/$map OUT="$out" BIN="$bin" GS=--quiet
 /usr/bin/python3 scripts/validate-json "$out"/*.json
 /usr/bin/python3 - "$out/verify.json" <<'PY'
 import json, sys
