@@ -11,23 +11,13 @@
 #include "core/formats_io.h"
 #include "core/terrain.h"
 #include "polygonize/polygonize.h"
+#include "testing/bench_clock.h"
 #include "testing/paths.h"
 
 using namespace gs;
 
-namespace {
-double peak_mb() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return u.ru_maxrss / 1024.0;
-}
-template <class F>
-double timed(F&& f) {
-  const auto t0 = std::chrono::steady_clock::now();
-  f();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-}  // namespace
+using testing::peak_mb;
+using testing::timed;
 
 int main(int argc, char** argv) {
   const Mission m = testing::freiburg_mission();
