@@ -92,10 +92,26 @@ cv::Mat read_with_opencv(const std::string& path, int flags, size_t max_cells) {
 
 struct GdalHandle {
   GDALDataset* ds = nullptr;
+  GdalHandle() = default;
+  GdalHandle(GdalHandle&& o) noexcept : ds(o.ds) { o.ds = nullptr; }
+  GdalHandle(const GdalHandle&) = delete;
   ~GdalHandle() {
     if (ds) GDALClose(ds);
   }
 };
+
+// Opens a raster read-only, refusing a missing file, an unknown format, a raster above the cell
+// limit (before anything is allocated) and one without bands.
+GdalHandle open_with_gdal(const std::string& path, size_t max_cells) {
+  require_file(path);
+  init_gdal();
+  GdalHandle h;
+  h.ds = static_cast<GDALDataset*>(GDALOpen(path.c_str(), GA_ReadOnly));
+  if (!h.ds) throw Error(path, "cannot read raster: " + gdal_message("unknown format"));
+  check_size(path, h.ds->GetRasterXSize(), h.ds->GetRasterYSize(), max_cells);
+  if (h.ds->GetRasterCount() < 1) throw Error(path, "raster has no bands");
+  return h;
+}
 
 }  // namespace
 
@@ -113,14 +129,8 @@ Grid<float> read_height_raster(const std::string& path, RasterInfo* info, size_t
     meta = RasterInfo{image.cols, image.rows, 1, false, {}};
     return grid;
   }
-  require_file(path);
-  init_gdal();
-  GdalHandle h;
-  h.ds = static_cast<GDALDataset*>(GDALOpen(path.c_str(), GA_ReadOnly));
-  if (!h.ds) throw Error(path, "cannot read raster: " + gdal_message("unknown format"));
+  GdalHandle h = open_with_gdal(path, max_cells);
   int cols = h.ds->GetRasterXSize(), rows = h.ds->GetRasterYSize();
-  check_size(path, cols, rows, max_cells);
-  if (h.ds->GetRasterCount() < 1) throw Error(path, "raster has no bands");
   meta.cols = cols;
   meta.rows = rows;
   meta.bands = h.ds->GetRasterCount();
@@ -156,15 +166,9 @@ cv::Mat read_rgb_raster(const std::string& path, size_t max_cells) {
     cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
     return rgb;
   }
-  require_file(path);
-  init_gdal();
-  GdalHandle h;
-  h.ds = static_cast<GDALDataset*>(GDALOpen(path.c_str(), GA_ReadOnly));
-  if (!h.ds) throw Error(path, "cannot read raster: " + gdal_message("unknown format"));
+  GdalHandle h = open_with_gdal(path, max_cells);
   int cols = h.ds->GetRasterXSize(), rows = h.ds->GetRasterYSize();
-  check_size(path, cols, rows, max_cells);
   int bands = h.ds->GetRasterCount();
-  if (bands < 1) throw Error(path, "raster has no bands");
   cv::Mat rgb(rows, cols, CV_8UC3);
   std::vector<uint8_t> plane(static_cast<size_t>(cols) * rows);
   for (int b = 0; b < 3; ++b) {

@@ -15,6 +15,7 @@ v = json.load(open(sys.argv[1]))
 assert v["guarantee"], "guarantee not held"
 PY
 if [ -d "tests/golden/$map" ]; then
+  /usr/bin/python3 scripts/validate-json tests/golden/$map/*.json
   /usr/bin/python3 scripts/compare-golden "tests/golden/$map" "$out"
 else
   echo "pipeline_test: no tests/golden/$map (run scripts/update-golden)" >&2
