@@ -1,6 +1,7 @@
 #include "assign/assign.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "core/error.h"
@@ -42,8 +43,9 @@ Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission&
     u.waypoints.reserve(steps);
     u.planned_arrival.reserve(steps);
     u.pose.reserve(steps);
+    u.phase.reserve(steps);
   }
-  std::vector<Point3> at(n);  // where each UAV is when the current step starts
+  std::vector<Point3> at(n);  // where each UAV last held a pose (or launched)
   if (explicit_launch) {
     at = options.launch;
     plan.launch = options.launch;
@@ -52,41 +54,110 @@ Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission&
     for (size_t i = 0; i < n; ++i) at[i] = first[i < first.size() ? i : 0].position;
   }
 
-  double step_start = 0;
-  double distance = 0;
+  // Pass 1: who takes which pose. The matrix uses where each UAV last held a pose (or launched):
+  // that is where its flight to the new pose starts in the cost model, whenever it is flown.
+  std::vector<std::vector<int>> chosen(steps, std::vector<int>(n, -1));
   for (size_t t = 0; t < steps; ++t) {
     const auto& targets = poses.steps[t].poses;
-    std::vector<int> chosen(n, -1);
-    std::vector<Transfer> transfers;  // row-major n × |targets|, reused for the chosen pairs
     if (t == 0 && !explicit_launch) {
-      for (size_t i = 0; i < targets.size(); ++i) chosen[i] = static_cast<int>(i);
+      for (size_t i = 0; i < targets.size(); ++i) chosen[t][i] = static_cast<int>(i);
     } else if (!targets.empty()) {
-      Eigen::MatrixXd cost(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(targets.size()));
-      transfers.reserve(n * targets.size());
-      for (size_t i = 0; i < n; ++i)
-        for (size_t j = 0; j < targets.size(); ++j) {
-          transfers.push_back(plan_transfer(at[i], targets[j].position, terrain, limits));
-          cost(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = transfers.back().duration();
-        }
-      chosen = hungarian(cost);
+      Eigen::MatrixXd cost = travel_time_matrix(at, targets, terrain, limits);
+      chosen[t] = hungarian(cost);
     }
-    double next_start = step_start;
+    for (size_t i = 0; i < n; ++i)
+      if (chosen[t][i] >= 0) at[i] = targets[static_cast<size_t>(chosen[t][i])].position;
+  }
+
+  // Pass 2: waypoints and times. A UAV that leaves the lines holds where it is for one step (its
+  // footprint may still be part of the barrier while the others move), then flies ahead to the
+  // pose it will take next and waits there. So a UAV joining a line is in place before the step
+  // in which its pose is needed starts: the others never move away from a part of the line that
+  // a late newcomer is meant to cover.
+  std::vector<Point3> where(n);
+  if (explicit_launch) {
+    where = options.launch;
+  } else {
+    const auto& first = poses.steps.front().poses;
+    for (size_t i = 0; i < n; ++i) where[i] = first[i < first.size() ? i : 0].position;
+  }
+  auto next_pose = [&](size_t i, size_t t) -> const Point3* {
+    for (size_t k = t; k < steps; ++k)
+      if (chosen[k][i] >= 0) return &poses.steps[k].poses[static_cast<size_t>(chosen[k][i])].position;
+    return nullptr;
+  };
+  // Make before break: a UAV that leaves its pose for one farther than `short_move` waits, in a
+  // later departure phase, until every UAV that takes over its place (a step-t waypoint within
+  // `short_move` of where it is) has arrived. Short moves are the lines' own motion and go at once.
+  const double short_move = 0.5 * mission.sensor_range;
+  auto horizontal = [](const Point3& a, const Point3& b) { return std::hypot(a.x - b.x, a.y - b.y); };
+  double step_start = 0;
+  double distance = 0;
+  std::vector<Point3> target(n);
+  std::vector<Transfer> transfer(n);
+  std::vector<int> phase(n);
+  for (size_t t = 0; t < steps; ++t) {
+    const auto& targets = poses.steps[t].poses;
+    const bool moves = t > 0 || explicit_launch;
+    for (size_t i = 0; i < n; ++i) {
+      target[i] = where[i];
+      if (chosen[t][i] >= 0) {
+        target[i] = targets[static_cast<size_t>(chosen[t][i])].position;
+      } else if (t > 0 && plan.uavs[i].pose.back() < 0) {
+        if (const Point3* ahead = next_pose(i, t)) target[i] = *ahead;
+      }
+      transfer[i] = moves ? plan_transfer(where[i], target[i], terrain, limits) : Transfer{};
+    }
+    std::fill(phase.begin(), phase.end(), 0);
+    if (t > 0) {
+      std::vector<std::vector<size_t>> waits_for(n);
+      for (size_t i = 0; i < n; ++i) {
+        if (plan.uavs[i].pose.back() < 0 || horizontal(where[i], target[i]) <= short_move) continue;
+        for (size_t j = 0; j < n; ++j)
+          if (j != i && !(where[j] == target[j]) && horizontal(target[j], where[i]) <= short_move)
+            waits_for[i].push_back(j);
+      }
+      // Phase p: every UAV whose replacements all leave in earlier phases. UAVs that wait for each
+      // other in a cycle (swapping far places) cannot be ordered; they leave together.
+      std::vector<char> placed(n, 0);
+      size_t left = n;
+      for (int p = 0; left > 0; ++p) {
+        std::vector<size_t> now;
+        for (size_t i = 0; i < n; ++i)
+          if (!placed[i] && std::all_of(waits_for[i].begin(), waits_for[i].end(),
+                                        [&](size_t j) { return placed[j] && phase[j] < p; }))
+            now.push_back(i);
+        if (now.empty())
+          for (size_t i = 0; i < n; ++i)
+            if (!placed[i]) now.push_back(i);
+        for (size_t i : now) {
+          phase[i] = p;
+          placed[i] = 1;
+        }
+        left -= now.size();
+      }
+    }
+    const int phases = n == 0 ? 0 : *std::max_element(phase.begin(), phase.end()) + 1;
+    std::vector<double> arrival(n, step_start);
+    double departure = step_start, next_start = step_start;
+    for (int p = 0; p < phases; ++p) {
+      double phase_end = departure;
+      for (size_t i = 0; i < n; ++i) {
+        if (phase[i] != p) continue;
+        arrival[i] = departure + transfer[i].duration();
+        phase_end = std::max(phase_end, arrival[i]);
+      }
+      departure = phase_end;
+      next_start = std::max(next_start, phase_end);
+    }
     for (size_t i = 0; i < n; ++i) {
       auto& u = plan.uavs[i];
-      double arrival = step_start;
-      if (chosen[i] >= 0) {
-        const Point3 target = targets[chosen[i]].position;
-        if (!transfers.empty()) {
-          const Transfer& tr = transfers[i * targets.size() + chosen[i]];
-          arrival += tr.duration();
-          distance += tr.distance();
-        }
-        at[i] = target;
-      }
-      u.waypoints.push_back(at[i]);
-      u.planned_arrival.push_back(arrival);
-      u.pose.push_back(chosen[i]);
-      next_start = std::max(next_start, arrival);
+      distance += transfer[i].distance();
+      where[i] = target[i];
+      u.waypoints.push_back(target[i]);
+      u.planned_arrival.push_back(arrival[i]);
+      u.pose.push_back(chosen[t][i]);
+      u.phase.push_back(phase[i]);
     }
     step_start = next_start;
   }

@@ -56,6 +56,9 @@ struct SplitEvent {
 struct SweepLine {
   Polyline points;  // world metres
   double cost = 0;  // |l| / (2 s_range)
+  // A bridge with one side reached and the other not: not a moving line but a door into
+  // contaminated space that must be watched while the split events around it happen.
+  bool guard = false;
 };
 
 // L(t): the lines present at one time step.
@@ -106,6 +109,9 @@ struct UavPlan {
   std::vector<Point3> waypoints;       // one per step
   std::vector<double> planned_arrival; // seconds from mission start, one per step
   std::vector<int> pose;               // index into PoseStep::poses, -1 when holding
+  // Departure phase in each step: 0 leaves when the step starts; p > 0 leaves once every UAV with
+  // a lower phase in that step has arrived (make before break: it waits for its replacement).
+  std::vector<int> phase;
 };
 
 struct Plan {

@@ -122,7 +122,11 @@ Json sweep_body(const SweepPlan& s) {
   Json steps = Json::array();
   for (const auto& step : s.steps) {
     Json lines = Json::array();
-    for (const auto& l : step.lines) lines.push_back({{"points", polyline_json(l.points)}, {"cost", l.cost}});
+    for (const auto& l : step.lines) {
+      Json line = {{"points", polyline_json(l.points)}, {"cost", l.cost}};
+      if (l.guard) line["guard"] = true;
+      lines.push_back(std::move(line));
+    }
     steps.push_back({{"event", step.event}, {"lines", lines}});
   }
   return {{"method", s.method},
@@ -171,8 +175,9 @@ SweepPlan read_sweep_body(const JsonView& root) {
     SweepStep step;
     step.event = static_cast<int>(v["event"].integer_in(-1, static_cast<long long>(events) - 1));
     step.lines = read_array<SweepLine>(v["lines"], [](const JsonView& l) {
-      l.only_keys({"points", "cost"});
-      return SweepLine{read_ring(l["points"], 1), l["cost"].non_negative()};
+      l.only_keys({"points", "cost", "guard"});
+      const auto guard = l.optional("guard");
+      return SweepLine{read_ring(l["points"], 1), l["cost"].non_negative(), guard && guard->boolean()};
     });
     return step;
   });
@@ -219,7 +224,10 @@ Json plan_body(const Plan& p) {
   for (const auto& u : p.uavs) {
     Json waypoints = Json::array();
     for (const auto& w : u.waypoints) waypoints.push_back(to_json(w));
-    uavs.push_back({{"waypoints", waypoints}, {"planned_arrival", u.planned_arrival}, {"pose", u.pose}});
+    uavs.push_back({{"waypoints", waypoints},
+                    {"planned_arrival", u.planned_arrival},
+                    {"pose", u.pose},
+                    {"phase", u.phase.empty() ? std::vector<int>(u.pose.size(), 0) : u.phase}});
   }
   Json body = {{"team_size", p.team_size},
                {"planned_mission_time", p.planned_mission_time},
@@ -249,14 +257,19 @@ Plan read_plan_body(const JsonView& root) {
   size_t steps = 0;
   for (size_t i = 0; i < uavs.array_size(); ++i) {
     auto u = uavs[i];
-    u.only_keys({"waypoints", "planned_arrival", "pose"});
+    u.only_keys({"waypoints", "planned_arrival", "pose", "phase"});
     UavPlan plan;
     plan.waypoints = read_array<Point3>(u["waypoints"], [](const JsonView& v) { return v.point3(); });
     plan.planned_arrival = read_array<double>(u["planned_arrival"], [](const JsonView& v) { return v.non_negative(); });
     plan.pose = read_array<int>(u["pose"], [](const JsonView& v) { return static_cast<int>(v.integer_in(-1, 1 << 30)); });
+    if (auto phase = u.optional("phase"))
+      plan.phase = read_array<int>(*phase, [](const JsonView& v) { return static_cast<int>(v.integer_in(0, 1 << 20)); });
+    else
+      plan.phase.assign(plan.waypoints.size(), 0);
     if (i == 0) steps = plan.waypoints.size();
-    if (plan.waypoints.size() != steps || plan.planned_arrival.size() != steps || plan.pose.size() != steps)
-      u.fail("waypoints, planned_arrival and pose must all have one entry per step (" + std::to_string(steps) + ")");
+    if (plan.waypoints.size() != steps || plan.planned_arrival.size() != steps || plan.pose.size() != steps ||
+        plan.phase.size() != steps)
+      u.fail("waypoints, planned_arrival, pose and phase must all have one entry per step (" + std::to_string(steps) + ")");
     if (steps == 0) u["waypoints"].fail("must have at least one step");
     p.uavs.push_back(std::move(plan));
   }

@@ -28,6 +28,8 @@ const std::vector<MissionParameter>& mission_parameters() {
       {"epsilon", &Mission::epsilon, "cells", "Douglas-Peucker tolerance"},
       {"min_hole_area", &Mission::min_hole_area, "cells^2", "smaller holes are dropped"},
       {"line_step", &Mission::line_step, "m", "max distance between consecutive lines; 0 = s_range/2"},
+      {"cover_margin", &Mission::cover_margin, "m", "poses cover cells within s_range minus this"},
+      {"cover_band", &Mission::cover_band, "m", "half-width of the band beside a line that must be seen too"},
       {"max_speed", &Mission::max_speed, "m/s", "UAV maximum speed"},
       {"max_acceleration", &Mission::max_acceleration, "m/s^2", "UAV maximum acceleration"},
       {"clearance", &Mission::clearance, "m", "minimum height above terrain in transfers"},
@@ -48,7 +50,8 @@ Mission read_mission_file(const std::filesystem::path& path, Mission base) {
       if (it.key() == p.key) found = &p;
     if (!found) root[it.key()].fail("unknown mission parameter");
     JsonView v = root[it.key()];
-    base.*(found->member) = (it.key() == "line_step") ? v.non_negative() : v.positive();
+    base.*(found->member) = (it.key() == "line_step" || it.key() == "cover_margin" ||
+        it.key() == "cover_band") ? v.non_negative() : v.positive();
   }
   return base;
 }
@@ -111,7 +114,8 @@ void add_mission_options(CLI::App& app, MissionOptions& options, const std::vect
     auto* opt = app.add_option_function<double>(
         "--" + flag_name(p.key), [&options, key](const double& v) { options.flags[key] = v; },
         std::string(p.description) + " [" + p.unit + "]");
-    opt->check(key == "line_step" ? CLI::NonNegativeNumber : CLI::PositiveNumber);
+    opt->check(key == "line_step" || key == "cover_margin" ||
+        key == "cover_band" ? CLI::NonNegativeNumber : CLI::PositiveNumber);
   }
 }
 
@@ -137,7 +141,7 @@ const std::vector<std::string>& stage_parameter_keys(const std::string& stage) {
       {"polygonize", {"alpha"}},
       {"simplify", {"epsilon", "min_hole_area"}},
       {"sweep", {"sensor_range", "line_step"}},
-      {"cover", {"flight_height", "sensor_range", "target_height"}},
+      {"cover", {"flight_height", "sensor_range", "target_height", "cover_margin", "cover_band"}},
       {"assign", {"max_speed", "max_acceleration", "clearance"}},
       {"fly", {"max_speed", "max_acceleration", "clearance"}},
       {"verify", {"flight_height", "sensor_range", "target_height"}},

@@ -20,6 +20,9 @@ struct Mission {
   // Sweep
   double line_step = 0;         // δ: max Hausdorff distance between consecutive lines, metres;
                                 // 0 = sensor_range / 2
+  // Cover
+  double cover_margin = 0.5;    // a pose covers only cells within sensor_range − margin, metres
+  double cover_band = 0;        // half-width of the band beside each line that must be seen, metres
   // Flight
   double max_speed = 1.0;       // m/s
   double max_acceleration = 1.0;  // m/s²

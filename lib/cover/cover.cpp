@@ -4,7 +4,9 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <iterator>
 #include <limits>
+#include <queue>
 #include <sstream>
 #include <thread>
 
@@ -64,6 +66,13 @@ void traverse(double ax, double ay, double bx, double by, double arc0, double le
 
 }  // namespace
 
+CoverOptions with_mission(CoverOptions options, const Mission& mission) {
+  options.line.margin = mission.cover_margin;
+  options.line.band = mission.cover_band;
+  options.extension = mission.sensor_range;
+  return options;
+}
+
 std::vector<LineCell> rasterize_line(const Polyline& line, const GeoTransform& geo, int cols,
                                      int rows, const std::string& where) {
   if (line.empty()) throw Error(prefix(where) + "the sweep line has no vertex");
@@ -96,40 +105,167 @@ std::vector<LineCell> rasterize_line(const Polyline& line, const GeoTransform& g
   return out;
 }
 
-std::vector<Cell> cover_line(const visibility::DetectionSets& sets,
-                             const std::vector<LineCell>& cells) {
+std::vector<LineCell> extend_into_free_space(const std::vector<LineCell>& cells, const Polyline& line,
+                                             const Terrain25D& terrain, double max_metres) {
+  if (cells.empty() || line.size() < 2 || zero_length(line) || !(max_metres > 0)) return cells;
+  const GeoTransform& geo = terrain.geo;
+  const double res = geo.resolution;
+  auto in_e = [&](const Cell& c) { return terrain.reachable.inside(c) && terrain.reachable[c] != 0; };
+  // The cells of the ray from `end` away from `inner` (the nearest distinct vertex), in order,
+  // as long as they are in E.
+  auto ray = [&](const Point2& end, const Point2& inner) {
+    std::vector<LineCell> out;
+    const double dx = end.x() - inner.x(), dy = end.y() - inner.y(), len = std::hypot(dx, dy);
+    const Point2 far(end.x() + dx / len * max_metres, end.y() + dy / len * max_metres);
+    const double ax = (end.x() - geo.origin_x) / res, ay = (geo.origin_y - end.y()) / res;
+    const double bx = (far.x() - geo.origin_x) / res, by = (geo.origin_y - far.y()) / res;
+    std::vector<LineCell> seg;
+    traverse(ax, ay, bx, by, 0.0, max_metres, seg);
+    for (const LineCell& lc : seg) {
+      if (!in_e(lc.cell)) break;
+      out.push_back(lc);
+    }
+    return out;
+  };
+  auto distinct = [&](auto first, auto last, const Point2& from) {
+    for (auto it = first; it != last; ++it)
+      if (!(*it == from)) return *it;
+    return from;
+  };
+  const Point2 head = line.front(), tail = line.back();
+  std::vector<LineCell> before = ray(head, distinct(line.begin() + 1, line.end(), head));
+  std::vector<LineCell> after = ray(tail, distinct(line.rbegin() + 1, line.rend(), tail));
+  if (before.empty() && after.empty()) return cells;
+  // Arc lengths stay increasing along the list: the head's extension gets negative ones.
+  std::vector<LineCell> out;
+  out.reserve(before.size() + cells.size() + after.size());
+  for (auto it = before.rbegin(); it != before.rend(); ++it) out.push_back({it->cell, -it->arc});
+  for (const LineCell& lc : cells)
+    if (out.empty() || !(lc.cell == out.back().cell)) out.push_back(lc);
+  const double end_arc = cells.back().arc;
+  for (const LineCell& lc : after)
+    if (!(lc.cell == out.back().cell)) out.push_back({lc.cell, end_arc + lc.arc});
+  return out;
+}
+
+std::vector<LineCell> band_cells(const std::vector<LineCell>& cells, const Terrain25D& terrain, double width) {
+  std::vector<LineCell> out;
+  if (!(width > 0) || cells.empty()) return out;
+  const Grid<uint8_t>& e = terrain.reachable;
+  const double res = terrain.geo.resolution;
+  const int reach = static_cast<int>(std::ceil(width / res)) + 1;
+  int c0 = cells[0].cell.col, c1 = c0, r0 = cells[0].cell.row, r1 = r0;
+  for (const LineCell& lc : cells) {
+    c0 = std::min(c0, lc.cell.col), c1 = std::max(c1, lc.cell.col);
+    r0 = std::min(r0, lc.cell.row), r1 = std::max(r1, lc.cell.row);
+  }
+  c0 = std::max(0, c0 - reach), r0 = std::max(0, r0 - reach);
+  c1 = std::min(e.cols - 1, c1 + reach), r1 = std::min(e.rows - 1, r1 + reach);
+  if (c0 > c1 || r0 > r1) return out;
+  const int w = c1 - c0 + 1, h = r1 - r0 + 1;
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> dist(static_cast<size_t>(w) * h, inf);
+  std::vector<double> arc(static_cast<size_t>(w) * h, 0);
+  std::vector<uint8_t> on_line(static_cast<size_t>(w) * h, 0);
+  auto local = [&](int c, int r) { return static_cast<size_t>(r - r0) * w + (c - c0); };
+  using Item = std::pair<double, size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  for (const LineCell& lc : cells) {
+    const Cell& c = lc.cell;
+    if (c.col < c0 || c.col > c1 || c.row < r0 || c.row > r1) continue;
+    const size_t k = local(c.col, c.row);
+    on_line[k] = 1;
+    if (!e[c] || dist[k] == 0) continue;
+    dist[k] = 0;
+    arc[k] = lc.arc;
+    queue.push({0.0, k});
+  }
+  // Distances through E (8-neighbour steps): a cell across a wall is not beside the line.
+  while (!queue.empty()) {
+    const auto [d, k] = queue.top();
+    queue.pop();
+    if (d > dist[k]) continue;
+    const int c = static_cast<int>(k % w) + c0, r = static_cast<int>(k / w) + r0;
+    for (int dr = -1; dr <= 1; ++dr)
+      for (int dc = -1; dc <= 1; ++dc) {
+        if (!dc && !dr) continue;
+        const int nc = c + dc, nr = r + dr;
+        if (nc < c0 || nc > c1 || nr < r0 || nr > r1 || !e.at(nc, nr)) continue;
+        const double nd = d + res * ((dc && dr) ? std::sqrt(2.0) : 1.0);
+        const size_t nk = local(nc, nr);
+        if (nd > width + 1e-9 || nd >= dist[nk]) continue;
+        dist[nk] = nd;
+        arc[nk] = arc[k];
+        queue.push({nd, nk});
+      }
+  }
+  for (size_t k = 0; k < dist.size(); ++k)
+    if (dist[k] > 0 && dist[k] < inf && !on_line[k])
+      out.push_back({Cell{static_cast<int>(k % w) + c0, static_cast<int>(k / w) + r0}, arc[k]});
+  std::stable_sort(out.begin(), out.end(), [](const LineCell& a, const LineCell& b) { return a.arc < b.arc; });
+  return out;
+}
+
+std::vector<Cell> cover_line(const visibility::DetectionSets& sets, const std::vector<LineCell>& cells,
+                             const LineCoverParameters& parameters) {
   const Terrain25D& terrain = sets.terrain();
   const double range = sets.sensor().sensor_range;
-  const size_t m = cells.size();
-  std::vector<uint8_t> need(m), covered(m, 0);
-  for (size_t k = 0; k < m; ++k) need[k] = traversable(terrain.terrain[cells[k].cell]) ? 1 : 0;
+  // What must be seen, in order along the line: its free cells, then the band beside it.
+  std::vector<LineCell> needs;
+  for (const LineCell& lc : cells)
+    if (traversable(terrain.terrain[lc.cell])) needs.push_back(lc);
+  std::vector<LineCell> band = band_cells(cells, terrain, parameters.band);
+  std::vector<LineCell> merged;
+  merged.reserve(needs.size() + band.size());
+  std::merge(needs.begin(), needs.end(), band.begin(), band.end(), std::back_inserter(merged),
+             [](const LineCell& a, const LineCell& b) { return a.arc < b.arc; });
+  needs.swap(merged);
+  const size_t m = needs.size();
+  std::vector<uint8_t> covered(m, 0);
+  const double reach = std::max(0.0, range - parameters.margin) / terrain.geo.resolution;
+  const double reach2 = reach * reach + 1e-9;
+  auto sees = [&](const visibility::DetectionSet& d, const Cell& from, const Cell& c) {
+    const double dc = c.col - from.col, dr = c.row - from.row;
+    return dc * dc + dr * dr <= reach2 && d.contains(c);
+  };
   auto next_start = [&](size_t k) {
-    while (k < m && (!need[k] || covered[k])) ++k;
+    while (k < m && covered[k]) ++k;
     return k;
   };
   std::vector<Cell> poses;
   size_t s = next_start(0);
   while (s < m) {
-    size_t best_end = s, best = m;
-    for (size_t j = s; j < m && cells[j].arc - cells[s].arc <= range; ++j) {
-      const visibility::DetectionSet& d = sets.at(cells[j].cell);
+    // Candidates: the line cells from a band's width before cell s to s_range after it, then s
+    // itself (seen from straight above, whatever hides it from the line).
+    std::vector<Cell> candidates;
+    for (const LineCell& lc : cells)
+      if (lc.arc >= needs[s].arc - parameters.band && lc.arc <= needs[s].arc + range) candidates.push_back(lc.cell);
+    candidates.push_back(needs[s].cell);
+    size_t best_end = s;
+    Cell best{};
+    for (const Cell& c : candidates) {
+      const visibility::DetectionSet& d = sets.at(c);
       size_t e = s;
-      while (e < m && (!need[e] || covered[e] || d.contains(cells[e].cell))) ++e;
+      while (e < m && (covered[e] || sees(d, c, needs[e].cell))) ++e;
       if (e > best_end) {
         best_end = e;
-        best = j;
+        best = c;
       }
     }
-    if (best == m)  // cannot happen: cell s sees itself; guard against a broken invariant
-      throw Error("cover: no candidate pose sees line cell (" + std::to_string(cells[s].cell.col) +
-                  ", " + std::to_string(cells[s].cell.row) + ")");
-    const visibility::DetectionSet& d = sets.at(cells[best].cell);
-    poses.push_back(cells[best].cell);
+    if (best_end == s)  // the cell itself is always a candidate that sees it: a broken invariant
+      throw Error("cover: no candidate pose sees cell (" + std::to_string(needs[s].cell.col) + ", " +
+                  std::to_string(needs[s].cell.row) + ")");
+    const visibility::DetectionSet& d = sets.at(best);
+    poses.push_back(best);
     for (size_t k = best_end; k < m; ++k)
-      if (!covered[k] && d.contains(cells[k].cell)) covered[k] = 1;
+      if (!covered[k] && sees(d, best, needs[k].cell)) covered[k] = 1;
     s = next_start(best_end);
   }
   return poses;
+}
+
+std::vector<Cell> cover_line(const visibility::DetectionSets& sets, const std::vector<LineCell>& cells) {
+  return cover_line(sets, cells, LineCoverParameters{});
 }
 
 PoseSet cover_sweep(const visibility::DetectionSets& sets, const SweepPlan& sweep,
@@ -157,7 +293,8 @@ PoseSet cover_sweep(const visibility::DetectionSets& sets, const SweepPlan& swee
                                       terrain.height.rows,
                                       "sweep step " + std::to_string(t) + ", line " + std::to_string(l));
           if (!all_zero && zero_length(step.lines[l].points)) continue;
-          for (const Cell& c : cover_line(sets, cells)) {
+          cells = extend_into_free_space(cells, step.lines[l].points, terrain, options.extension);
+          for (const Cell& c : cover_line(sets, cells, options.line)) {
             if (std::find(chosen.begin(), chosen.end(), c) != chosen.end()) continue;
             chosen.push_back(c);
             Point2 centre = terrain.geo.cell_centre(c);
@@ -190,7 +327,7 @@ PoseSet cover_sweep(const visibility::DetectionSets& sets, const SweepPlan& swee
 PoseSet cover_sweep(const Terrain25D& terrain, const SweepPlan& sweep, const Mission& mission,
                     const CoverOptions& options) {
   visibility::DetectionSets sets(terrain, mission);
-  return cover_sweep(sets, sweep, options);
+  return cover_sweep(sets, sweep, with_mission(options, mission));
 }
 
 Grid<uint16_t> coverage_counts(const visibility::DetectionSets& sets, const PoseSet& poses) {

@@ -12,16 +12,18 @@
 // length along the polyline at which the line enters it (0 for the first). Every vertex must lie
 // inside the raster, otherwise gs::Error names the step, line, vertex and raster extent.
 //
-// Greedy cover of one line. Only free cells (traversable: free or vegetation) need covering.
-// s = the first free cell. Candidates are the line cells j ≥ s whose entry arc length is within
-// s_range of cell s's, whatever their class (a UAV may hover above a wall). Candidate j's run is
-// the longest stretch of line cells from s on that are each non-free, already covered by a pose
-// placed earlier on this line, or in D(c_j); the candidate with the longest run wins (ties: the
-// earliest along the line). Its pose is placed; s moves to the next free cell after the run not
-// already covered by this line's poses; repeat until none is left. The candidate s itself is
-// always in its own detection set (a UAV sees the cell below it), so every pose advances s by at
-// least one cell: the walk never stalls and no free cell is left out — a cell nothing else sees
-// gets a UAV straight above it.
+// Greedy cover of one line. What must be seen ("needs"): the line's free cells (traversable: free
+// or vegetation) and the band beside it (LineCoverParameters::band), all ordered by the arc
+// length of the line cell they belong to. "c sees x": x ∈ D(c) and x within s_range − margin of
+// c. s = the first need not yet seen. Candidates: the line cells whose arc length lies from
+// band before cell s's to s_range after it, whatever their class (a UAV may hover above a wall),
+// then the cell of s itself. A candidate's run is the longest stretch of needs from s on that
+// are each already seen by a pose placed earlier on this line or seen by it; the longest run wins
+// (ties: the earliest candidate). Its pose is placed; s moves to the next need it and the earlier
+// poses leave unseen; repeat until none is left. Cell s sees itself, so every pose advances s:
+// the walk never stalls and nothing is left out — a cell nothing else sees (the bottom of a
+// groove) gets a UAV straight above it. That is where 2.5D costs UAVs: a band in a groove that
+// the line's own poses cannot look into needs poses of its own.
 //
 // Zero-length lines. A line whose vertices all coincide (a half that has shrunk into a corner
 // between two reached edges, or a line about to grow from a boundary point) has an empty gap
@@ -42,9 +44,29 @@
 
 namespace gs::cover {
 
+// How one line is covered (see "Greedy cover" above). All zero: the line's cells only, each seen
+// anywhere within s_range.
+struct LineCoverParameters {
+  // A pose covers a cell only within s_range − margin (metres): neighbouring footprints overlap
+  // by 2 × margin, so the barrier survives the UAVs' small moves between steps and the grid's
+  // rounding at the rim of a footprint.
+  double margin = 0;
+  // Half-width of the band beside the line that must be seen too (metres; cells of E within that
+  // distance of the line, measured through E). The lines move by at most δ per step, so with
+  // band = δ / 2 every point the line passes over between two steps is seen at one of them —
+  // including what the line's own cells leave out: pockets at the foot of a wall, grooves.
+  double band = 0;
+};
+
 struct CoverOptions {
   int threads = 0;  // 0 = hardware concurrency
+  LineCoverParameters line;
+  double extension = 0;  // metres a line is continued into E beyond its ends (extend_into_free_space)
 };
+
+// The options the pipeline uses: margin = mission.cover_margin, band = mission.cover_band,
+// extension = s_range.
+CoverOptions with_mission(CoverOptions options, const Mission& mission);
 
 struct LineCell {
   Cell cell;
@@ -56,11 +78,22 @@ struct LineCell {
 std::vector<LineCell> rasterize_line(const Polyline& line, const GeoTransform& geo, int cols,
                                      int rows, const std::string& where = "");
 
-// The greedy cover of one rasterised line: the chosen UAV cells in the order they were placed.
-std::vector<Cell> cover_line(const visibility::DetectionSets& sets,
-                             const std::vector<LineCell>& cells);
+// The line continued beyond both ends along its end segments while the cells are in E (the
+// polygon the sweep ran on is a simplification of E's boundary: where it cuts off a pocket of E,
+// a line ending on it would leave a door into the pocket), at most `max_metres` each way.
+std::vector<LineCell> extend_into_free_space(const std::vector<LineCell>& cells, const Polyline& line,
+                                             const Terrain25D& terrain, double max_metres);
 
-// Poses covering every line of every step of `sweep`.
+// The cells of E within `width` metres of the line (through E, 8-neighbour steps), not on it, each
+// with the arc length of the line cell it is nearest to; sorted by that arc length.
+std::vector<LineCell> band_cells(const std::vector<LineCell>& cells, const Terrain25D& terrain, double width);
+
+// The greedy cover of one rasterised line: the chosen UAV cells in the order they were placed.
+std::vector<Cell> cover_line(const visibility::DetectionSets& sets, const std::vector<LineCell>& cells,
+                             const LineCoverParameters& parameters);
+std::vector<Cell> cover_line(const visibility::DetectionSets& sets, const std::vector<LineCell>& cells);
+
+// Poses covering every line of every step of `sweep`, with with_mission(options, mission).
 PoseSet cover_sweep(const Terrain25D& terrain, const SweepPlan& sweep, const Mission& mission,
                     const CoverOptions& options = {});
 // The same with detection sets the caller keeps (and may reuse, e.g. for coverage_counts).

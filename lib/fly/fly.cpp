@@ -62,7 +62,8 @@ void validate(const Plan& plan, const FlyOptions& o) {
 struct Uav {
   QuadState state;
   Transfer transfer;
-  double transfer_start = 0;
+  double transfer_start = 0;  // +inf while it waits for its departure phase
+  int phase = 0;
   bool reached = false;
   double distance = 0;
   double waiting = 0;
@@ -93,18 +94,34 @@ FlightResult fly_plan(const Plan& plan, const Terrain25D& terrain, const Mission
   std::vector<Eigen::Vector3d> positions(n);  // compact copy for the separation check
   size_t step = 0;
   double deadline = 0;
+  const double waiting_phase = std::numeric_limits<double>::infinity();
+  // Departure phases (Plan: UavPlan::phase): a UAV leaves once every UAV of a lower phase in the
+  // step has arrived. Returns whether some UAV left.
+  auto release = [&](double t) {
+    int lowest_open = std::numeric_limits<int>::max();
+    for (const Uav& u : uavs)
+      if (!u.reached) lowest_open = std::min(lowest_open, u.phase);
+    bool any = false;
+    for (Uav& u : uavs)
+      if (u.transfer_start == waiting_phase && u.phase <= lowest_open) {
+        u.transfer_start = t;
+        deadline = std::max(deadline, t + opt.step_time_factor * u.transfer.duration() + opt.step_time_margin);
+        any = true;
+      }
+    return any;
+  };
   auto begin_step = [&](double t) {
-    double longest = 0;
     for (size_t i = 0; i < n; ++i) {
       const Point3 from = step == 0 ? (plan.launch.empty() ? plan.uavs[i].waypoints[0] : plan.launch[i])
                                     : plan.uavs[i].waypoints[step - 1];
       uavs[i].transfer = plan_transfer(from, plan.uavs[i].waypoints[step], terrain, limits);
-      uavs[i].transfer_start = t;
+      uavs[i].phase = plan.uavs[i].phase.empty() ? 0 : plan.uavs[i].phase[step];
+      uavs[i].transfer_start = waiting_phase;
       uavs[i].reached = false;
-      longest = std::max(longest, uavs[i].transfer.duration());
     }
     result.step_start[step] = t;
-    deadline = t + opt.step_time_factor * longest + opt.step_time_margin;
+    deadline = t;
+    release(t);
   };
   for (size_t i = 0; i < n; ++i)
     uavs[i].state = hover_at(vec(plan.launch.empty() ? plan.uavs[i].waypoints[0] : plan.launch[i]));
@@ -148,7 +165,10 @@ FlightResult fly_plan(const Plan& plan, const Terrain25D& terrain, const Mission
         }
         all = all && u.reached;
       }
-      if (!all) break;
+      if (!all) {
+        if (release(t)) continue;  // a phase left: it may hold and arrive at once
+        break;
+      }
       if (step + 1 == steps) {
         finished = true;
         break;

@@ -36,6 +36,25 @@ std::vector<BridgeGuard> find_bridges(const Geodesic& geo, const std::vector<boo
   return out;
 }
 
+bool bridge_open(const BridgeGuard& bridge, const std::vector<char>& reached) {
+  const int n = static_cast<int>(reached.size());
+  auto state = [&](int s) {  // 0 untouched, 1 partly cleared, 2 closed
+    if (!reached[s]) return 0;
+    return reached[(s + 1) % n] && reached[(s + n - 1) % n] ? 2 : 1;
+  };
+  const int a = state(bridge.side_a), b = state(bridge.side_b);
+  return !((a == 0 && b == 0) || (a == 2 && b == 2));
+}
+
+bool bridge_open_during(const BridgeGuard& bridge, std::vector<char>& reached, int edge) {
+  if (bridge_open(bridge, reached)) return true;
+  const char was = reached[edge];
+  reached[edge] = 1;
+  const bool open = bridge_open(bridge, reached);
+  reached[edge] = was;
+  return open;
+}
+
 void check_order(int n, int root, const std::vector<int>& order) {
   if (root < 0 || root >= n)
     throw Error("root edge " + std::to_string(root) + " is not an edge of a polygon with " +
@@ -65,15 +84,12 @@ double blocking(const CostModel& costs, const std::set<int>& s) {
   return sum;
 }
 
-// Guards of the bridges with exactly one side reached, before or after the step: the bridge is
-// an open door into contaminated space for the whole step in either case.
-double guards(const std::vector<BridgeGuard>& bridges, const std::set<int>& before, int reached) {
+// Guards of the bridges open before or after the step: the bridge is a door into contaminated
+// space for the whole step in either case.
+double guards(const std::vector<BridgeGuard>& bridges, std::vector<char>& reached, int edge) {
   double sum = 0;
-  for (const auto& g : bridges) {
-    bool a = before.count(g.side_a), b = before.count(g.side_b);
-    bool a2 = a || g.side_a == reached, b2 = b || g.side_b == reached;
-    if (a != b || a2 != b2) sum += g.cost;
-  }
+  for (const auto& g : bridges)
+    if (bridge_open_during(g, reached, edge)) sum += g.cost;
   return sum;
 }
 
@@ -85,7 +101,9 @@ Evaluation evaluate(const CostModel& costs, const std::vector<BridgeGuard>& brid
   check_order(n, root, order);
   Evaluation ev;
   std::set<int> s{root};
-  ev.cost_adapted = guards(bridges, s, root);
+  std::vector<char> reached(n, 0);
+  reached[root] = 1;
+  ev.cost_adapted = guards(bridges, reached, root);
   for (int o : order) {
     auto after = s.upper_bound(o);
     int b = after == s.end() ? *s.begin() : *after;
@@ -96,8 +114,9 @@ Evaluation evaluate(const CostModel& costs, const std::vector<BridgeGuard>& brid
     e.right = b;
     double c = costs.split(o, a, b, &e.split_point);
     e.step_cost = blocking(costs, s) - costs.block(a, b) + c;
-    e.adapted_step_cost = e.step_cost + guards(bridges, s, o);
+    e.adapted_step_cost = e.step_cost + guards(bridges, reached, o);
     s.insert(o);
+    reached[o] = 1;
     e.blocking_after = blocking(costs, s);
     ev.cost_2d = std::max(ev.cost_2d, e.step_cost);
     ev.cost_adapted = std::max(ev.cost_adapted, e.adapted_step_cost);

@@ -16,6 +16,14 @@ struct BridgeGuard {
   double cost = 0;  // |bridge| / (2 s_range)
 };
 
+// Whether a bridge must be guarded while the reached set is `reached` (indexed by edge). A side is
+// untouched while not reached, closed once it and both its neighbours are reached (no gap borders
+// it, so the cleared region lines all of it), and partly cleared in between (a line ends on it).
+// The bridge is an open door unless both sides are untouched or both are closed.
+bool bridge_open(const BridgeGuard& bridge, const std::vector<char>& reached);
+// During the split that reaches `edge`: open before or after it.
+bool bridge_open_during(const BridgeGuard& bridge, std::vector<char>& reached, int edge);
+
 // Pairs each artificial edge with its opposite twin; throws gs::Error for an unpaired one.
 std::vector<BridgeGuard> find_bridges(const Geodesic& geodesic, const std::vector<bool>& artificial,
                                       double sensor_range);

@@ -87,17 +87,28 @@ double polyline_length(const Polyline& l) {
   return s;
 }
 
-std::vector<SweepStep> sweep_motion(const CostModel& costs, int root, const std::vector<SplitEvent>& events,
-                                    double delta) {
+std::vector<SweepStep> sweep_motion(const CostModel& costs, const std::vector<BridgeGuard>& bridges, int root,
+                                    const std::vector<SplitEvent>& events, double delta) {
   const Geodesic& geo = costs.geodesic();
   std::vector<SweepStep> steps;
   // Waiting lines, one per gap that has a line, keyed by the gap's first edge.
   std::map<int, Polyline> waiting;
+  // Reached edges before the current event, and the guards open during it.
+  std::vector<char> reached(geo.size(), 0);
+  reached[root] = 1;
+  std::vector<SweepLine> guards;
+  auto open_guards = [&](int edge) {
+    guards.clear();
+    for (const auto& g : bridges)
+      if (bridge_open_during(g, reached, edge))
+        guards.push_back({{geo.vertex(g.side_a), geo.vertex(g.side_a + 1)}, g.cost, true});
+  };
   auto emit = [&](int event, const std::vector<Polyline>& moving) {
     SweepStep s;
     s.event = event;
     for (const auto& [gap, l] : waiting) s.lines.push_back({l, costs.cost_of_length(polyline_length(l))});
     for (const auto& l : moving) s.lines.push_back({l, costs.cost_of_length(polyline_length(l))});
+    if (event >= 0) s.lines.insert(s.lines.end(), guards.begin(), guards.end());
     steps.push_back(std::move(s));
   };
   // A phase in which nothing moves (p already on the old line, halves already shortest) adds no
@@ -116,6 +127,7 @@ std::vector<SweepStep> sweep_motion(const CostModel& costs, int root, const std:
     const SplitEvent& e = events[ei];
     const int a = e.left, b = e.right, o = e.edge;
     const std::string where = "split " + std::to_string(ei) + " (edge " + std::to_string(o) + ")";
+    open_guards(o);
     const double tp = geo.foot(o, e.split_point);
     const Site ps = geo.edge_site(o, tp);
     Polyline start;
@@ -191,6 +203,7 @@ std::vector<SweepStep> sweep_motion(const CostModel& costs, int root, const std:
         throw Error("sweep motion: " + where + ": a line of an empty gap does not vanish");
     if (left_gap) waiting[a] = la;
     if (right_gap) waiting[o] = lb;
+    reached[o] = 1;
   }
   emit(-1, {});
   return steps;

@@ -5,6 +5,7 @@
 
 #include "core/formats.h"
 #include "sweep/costs.h"
+#include "sweep/evaluate.h"
 
 namespace gs::sweep {
 
@@ -13,7 +14,9 @@ double polyline_length(const Polyline& l);
 // L(1..T): per split, the line of the gap pushes forward to the split point through geodesics
 // from e_a via q(t) to e_b, then its halves relax to shortest(e_a,e_o) and shortest(e_o,e_b).
 // Other lines wait. Consecutive configurations of the moving line are within `delta`.
-std::vector<SweepStep> sweep_motion(const CostModel& costs, int root, const std::vector<SplitEvent>& events,
-                                    double delta);
+// Every step of an event also holds, as guard lines, the bridges with exactly one side reached
+// before or after the event (the rule of the adapted cost, evaluate.h).
+std::vector<SweepStep> sweep_motion(const CostModel& costs, const std::vector<BridgeGuard>& bridges, int root,
+                                    const std::vector<SplitEvent>& events, double delta);
 
 }  // namespace gs::sweep

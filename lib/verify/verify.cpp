@@ -178,8 +178,12 @@ std::vector<Trajectory> plan_trajectories(const Plan& plan) {
   if (steps == 0) throw Error("plan: no steps");
   for (size_t i = 0; i < n; ++i) {
     const UavPlan& u = plan.uavs[i];
-    if (u.waypoints.size() != steps || u.planned_arrival.size() != steps)
-      throw Error("plan: UAV " + std::to_string(i) + ": waypoints and planned arrivals must have one entry per step");
+    if (u.waypoints.size() != steps || u.planned_arrival.size() != steps ||
+        (!u.phase.empty() && u.phase.size() != steps))
+      throw Error("plan: UAV " + std::to_string(i) +
+                  ": waypoints, planned arrivals and phases must have one entry per step");
+    for (int p : u.phase)
+      if (p < 0 || static_cast<size_t>(p) > n) throw Error("plan: UAV " + std::to_string(i) + ": bad phase");
     for (double a : u.planned_arrival)
       if (!std::isfinite(a) || a < 0) throw Error("plan: UAV " + std::to_string(i) + ": bad planned arrival");
   }
@@ -199,15 +203,25 @@ std::vector<Trajectory> plan_trajectories(const Plan& plan) {
   };
   double start = 0;  // T(k-1): when the last UAV reached its previous waypoint
   for (size_t i = 0; i < n; ++i) visit(i, 0, plan.launch.empty() ? plan.uavs[i].waypoints[0] : plan.launch[i], 0);
+  auto phase_of = [&](size_t i, size_t k) { return plan.uavs[i].phase.empty() ? 0 : plan.uavs[i].phase[k]; };
   for (size_t k = 0; k < steps; ++k) {
-    double end = start;
-    for (size_t i = 0; i < n; ++i) {
-      const UavPlan& u = plan.uavs[i];
-      const Point3& from = k == 0 ? (plan.launch.empty() ? u.waypoints[0] : plan.launch[i]) : u.waypoints[k - 1];
-      visit(i, start, from, k);
-      const double arrive = std::max(u.planned_arrival[k], start);
-      visit(i, arrive, u.waypoints[k], k);
-      end = std::max(end, arrive);
+    int phases = 0;
+    for (size_t i = 0; i < n; ++i) phases = std::max(phases, phase_of(i, k) + 1);
+    // Phase p leaves once every UAV of a lower phase has arrived.
+    double departure = start, end = start;
+    for (int p = 0; p < phases; ++p) {
+      double phase_end = departure;
+      for (size_t i = 0; i < n; ++i) {
+        if (phase_of(i, k) != p) continue;
+        const UavPlan& u = plan.uavs[i];
+        const Point3& from = k == 0 ? (plan.launch.empty() ? u.waypoints[0] : plan.launch[i]) : u.waypoints[k - 1];
+        visit(i, departure, from, k);
+        const double arrive = std::max(u.planned_arrival[k], departure);
+        visit(i, arrive, u.waypoints[k], k);
+        phase_end = std::max(phase_end, arrive);
+      }
+      departure = phase_end;
+      end = std::max(end, phase_end);
     }
     start = end;
   }
