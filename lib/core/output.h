@@ -1,6 +1,11 @@
 #pragma once
 // Outputs appear whole or not at all: bytes go to a temporary file beside the target, which is
 // flushed to disk and renamed over it. "-" means standard output.
+//
+// The temporary is ".<stem>.tmp.<pid><ext>" in the target's folder. It is removed when the write
+// fails, and when the tool is stopped by SIGINT, SIGTERM, SIGHUP or SIGQUIT (the signal then
+// takes its usual effect). Only SIGKILL (or a crash) can leave one behind; the next write of the
+// same target removes temporaries of that target whose process no longer exists.
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -23,6 +28,7 @@ class AtomicFile {
 
  private:
   std::filesystem::path target_, temp_;
+  int slot_ = -1;  // in the table the signal handler cleans up
   bool done_ = false;
 };
 

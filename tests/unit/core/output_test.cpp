@@ -1,4 +1,7 @@
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -55,6 +58,56 @@ TEST(AtomicFile, UncommittedTemporaryIsRemoved) {
   }
   EXPECT_FALSE(fs::exists(temp));
   EXPECT_FALSE(fs::exists(target));
+}
+
+// A process id that is not running: a child that has exited and been reaped.
+pid_t dead_pid() {
+  pid_t pid = ::fork();
+  if (pid == 0) ::_exit(0);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return pid;
+}
+
+TEST(AtomicOutput, RemovesTemporariesOfDeadProcessesOnly) {
+  fs::path target = scratch("stale.json");
+  fs::path dir = target.parent_path();
+  const fs::path dead = dir / (".stale.tmp." + std::to_string(dead_pid()) + ".json");
+  const fs::path alive = dir / (".stale.tmp." + std::to_string(::getppid()) + ".json");
+  const fs::path other = dir / ".other.tmp.1.json";
+  for (const auto& p : {dead, alive, other}) std::ofstream(p) << "partial";
+  write_file_atomically(target.string(), "whole\n");
+  EXPECT_EQ(slurp(target), "whole\n");
+  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_TRUE(fs::exists(alive));  // its writer may still be at work
+  EXPECT_TRUE(fs::exists(other));  // another target's
+  for (const auto& p : {alive, other}) fs::remove(p);
+}
+
+TEST(AtomicFile, TemporaryIsRemovedWhenTerminated) {
+  fs::path target = scratch("killed.tif");
+  int ready[2];
+  ASSERT_EQ(::pipe(ready), 0);
+  pid_t child = ::fork();
+  if (child == 0) {
+    AtomicFile f(target);
+    std::ofstream(f.temporary()) << "partial";
+    char c = 1;
+    (void)!::write(ready[1], &c, 1);
+    for (;;) ::pause();
+  }
+  char c = 0;
+  ASSERT_EQ(::read(ready[0], &c, 1), 1);
+  const fs::path temp = target.parent_path() / (".killed.tmp." + std::to_string(child) + ".tif");
+  EXPECT_TRUE(fs::exists(temp));
+  ::kill(child, SIGTERM);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM);  // the signal still takes effect
+  EXPECT_FALSE(fs::exists(temp));
+  EXPECT_FALSE(fs::exists(target));
+  ::close(ready[0]);
+  ::close(ready[1]);
 }
 
 TEST(MissionFile, OverridesInOrderAndRejectsUnknownKeys) {
