@@ -31,8 +31,7 @@ int team_size(double cost) { return static_cast<int>(std::ceil(cost - 1e-9)); }
 }  // namespace
 
 SweepPlan plan_sweep(const BridgedPolygon& polygon, const SweepOptions& options) {
-  if (polygon.size() < 3)
-    throw Error("sweep needs a polygon with at least 3 edges, got " + std::to_string(polygon.size()));
+  check_polygon(polygon);
   if (!(options.sensor_range > 0)) throw Error("sensor range must be positive");
   if (!(options.delta > 0)) throw Error("line step delta must be positive");
   if (options.method != "choice-set" && options.method != "exact" && options.method != "given")

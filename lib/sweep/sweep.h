@@ -18,7 +18,13 @@ struct SweepOptions {
   bool motion = true;                 // compute SweepPlan::steps
 };
 
-// Throws gs::Error for bad input (fewer than 3 edges, unknown method, exact above its size limit,
+// Throws gs::Error unless the polygon is weakly simple: at least 3 finite vertices, no edge of zero
+// length, non-zero area, edges meeting only at shared vertices or lying on each other as the two
+// (artificial) sides of a bridge, and no crossing where the polygon visits a point twice.
+// O(n log n + pairs of edges whose bounding boxes meet).
+void check_polygon(const BridgedPolygon& polygon);
+
+// Throws gs::Error for bad input (check_polygon, unknown method, exact above its size limit,
 // a given order that is not a permutation of the other edges, unpaired bridge edges).
 SweepPlan plan_sweep(const BridgedPolygon& polygon, const SweepOptions& options);
 
