@@ -2,7 +2,10 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <clocale>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <iostream>
 #include <new>
@@ -36,6 +39,52 @@ void ToolContext::log(const std::string& line) const {
 
 Progress ToolContext::progress(const std::string& label, size_t total) const {
   return Progress(!quiet_, tool_ + ": " + label, total);
+}
+
+namespace {
+
+// 200, 0.5, 1e+300: integers in full, others in the shortest form that reads back.
+std::string shortest(double v) {
+  char buf[32];
+  if (v == std::floor(v) && std::fabs(v) < 1e15) {
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+    return buf;
+  }
+  for (int precision = 1; precision <= 17; ++precision) {
+    std::snprintf(buf, sizeof buf, "%.*g", precision, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
+}
+
+CLI::Validator number_check(const std::string& name, const std::string& rule,
+                            std::function<bool(double)> accept) {
+  return CLI::Validator(
+      [rule, accept](std::string& text) -> std::string {
+        const char* begin = text.c_str();
+        char* end = nullptr;
+        errno = 0;
+        const double v = std::strtod(begin, &end);
+        const bool parsed = end != begin && *end == '\0' && errno != ERANGE;
+        if (parsed && std::isfinite(v) && accept(v)) return "";
+        return "must be a number " + rule + ", got " + text;
+      },
+      "", name);
+}
+
+}  // namespace
+
+CLI::Validator positive_number() {
+  return number_check("POSITIVE", "> 0", [](double v) { return v > 0; });
+}
+
+CLI::Validator non_negative_number() {
+  return number_check("NONNEGATIVE", ">= 0", [](double v) { return v >= 0; });
+}
+
+CLI::Validator number_between(double lo, double hi) {
+  return number_check("RANGE", "from " + shortest(lo) + " to " + shortest(hi),
+                      [lo, hi](double v) { return v >= lo && v <= hi; });
 }
 
 CLI::Option* add_output_option(CLI::App& app, std::string& path, const std::string& what) {

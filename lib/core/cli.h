@@ -50,6 +50,12 @@ int run_tool(int argc, char** argv, const ToolInfo& info,
              const std::function<void(CLI::App&)>& define,
              const std::function<void(ToolContext&)>& body);
 
+// Checks for numeric options, with short messages ("must be a number > 0, got -1"); unlike
+// CLI11's PositiveNumber and Range they refuse nan and inf.
+CLI::Validator positive_number();                  // finite, > 0
+CLI::Validator non_negative_number();              // finite, >= 0
+CLI::Validator number_between(double lo, double hi);  // finite, lo <= v <= hi
+
 // `-o/--output PATH` (required; "-" for standard output).
 CLI::Option* add_output_option(CLI::App& app, std::string& path, const std::string& what);
 

@@ -1,5 +1,6 @@
 #include "core/map_io.h"
 
+#include "core/cli.h"
 #include "core/error.h"
 
 namespace gs {
@@ -111,7 +112,7 @@ void add_mission_options(CLI::App& app, MissionOptions& options, const std::vect
     auto* opt = app.add_option_function<double>(
         "--" + flag_name(p.key), [&options, key](const double& v) { options.flags[key] = v; },
         std::string(p.description) + " [" + p.unit + "]");
-    opt->check(key == "line_step" ? CLI::NonNegativeNumber : CLI::PositiveNumber);
+    opt->check(key == "line_step" ? non_negative_number() : positive_number());
   }
 }
 

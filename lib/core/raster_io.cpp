@@ -4,7 +4,9 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <mutex>
 #include <vector>
 
@@ -47,7 +49,8 @@ void check_size(const std::string& path, long long cols, long long rows, size_t 
   if (cols <= 0 || rows <= 0) throw Error(path, "raster has no cells");
   if (static_cast<unsigned long long>(cols) * static_cast<unsigned long long>(rows) > max_cells)
     throw Error(path, std::to_string(cols) + " x " + std::to_string(rows) +
-                          " cells exceed the limit of " + std::to_string(max_cells) + " cells");
+                          " cells exceed the limit of " + std::to_string(max_cells) +
+                          " cells (see --max-cells)");
 }
 
 void require_file(const std::string& path) {
@@ -76,8 +79,23 @@ class StderrSilenced {
   int saved_;
 };
 
+// The size a PNG declares in its IHDR chunk, read before OpenCV decodes (and allocates) it.
+void check_png_header(const std::string& path, size_t max_cells) {
+  unsigned char head[24];
+  std::ifstream in(path, std::ios::binary);
+  if (!in.read(reinterpret_cast<char*>(head), sizeof head) ||
+      std::memcmp(head, "\x89PNG\r\n\x1a\n", 8) != 0 || std::memcmp(head + 12, "IHDR", 4) != 0)
+    throw Error(path, "cannot decode image (corrupt or not a PNG)");
+  auto be32 = [&](int at) {
+    return (static_cast<unsigned long long>(head[at]) << 24) | (head[at + 1] << 16) | (head[at + 2] << 8) |
+           head[at + 3];
+  };
+  check_size(path, static_cast<long long>(be32(16)), static_cast<long long>(be32(20)), max_cells);
+}
+
 cv::Mat read_with_opencv(const std::string& path, int flags, size_t max_cells) {
   require_file(path);
+  check_png_header(path, max_cells);
   cv::Mat image;
   try {
     StderrSilenced quiet;

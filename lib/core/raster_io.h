@@ -6,12 +6,11 @@
 
 #include <opencv2/core.hpp>
 
+#include "core/limits.h"
 #include "core/raster.h"
 
 namespace gs {
 
-// Refuse rasters above this many cells before allocating them (Freiburg has 0.63 M).
-inline constexpr size_t kDefaultMaxCells = 64u * 1024u * 1024u;
 
 struct RasterInfo {
   int cols = 0, rows = 0, bands = 0;
@@ -19,6 +18,7 @@ struct RasterInfo {
   GeoTransform geo;  // resolution/origin valid only when has_geotransform
 };
 
+// Rasters above `max_cells` cells are refused before their pixels are allocated.
 // Band 1 (a grey image stored as identical RGB bands reads as its first band) as raw values.
 Grid<float> read_height_raster(const std::string& path, RasterInfo* info,
                                size_t max_cells = kDefaultMaxCells);

@@ -2,6 +2,7 @@
 #include "assign/assign.h"
 #include "core/cli.h"
 #include "core/formats_io.h"
+#include "core/limits.h"
 #include "core/map_io.h"
 #include "core/output.h"
 #include "core/terrain.h"
@@ -9,6 +10,7 @@
 int main(int argc, char** argv) {
   struct {
     std::string input, map, output;
+    size_t max_cells = gs::kDefaultMaxCells;
     gs::MissionOptions mission;
   } opt;
   const std::vector<std::string>& keys = gs::stage_parameter_keys("assign");
@@ -21,11 +23,12 @@ int main(int argc, char** argv) {
         app.add_option("poses", opt.input, "UAV poses per step (gs-poses/1)")->required();
         app.add_option("--map", opt.map, "Map description (gs-map/1): terrain for the clearance")->required();
         gs::add_output_option(app, opt.output, "Team plan (gs-plan/1)");
+        gs::add_max_cells_option(app, opt.max_cells);
         gs::add_mission_options(app, opt.mission, keys);
       },
       [&](gs::ToolContext& ctx) {
         gs::PoseSet poses = gs::read_poses_file(opt.input);
-        gs::LoadedMap map = gs::load_map(opt.map);
+        gs::LoadedMap map = gs::load_map(opt.map, opt.max_cells);
         gs::Mission mission = gs::resolve_mission(opt.mission, &map.spec);
         gs::Plan plan = gs::assign::assign_plan(poses, map.terrain, mission);
         std::vector<gs::InputRef> inputs = gs::collect_inputs({opt.input}, &map, opt.mission);

@@ -1,6 +1,7 @@
 // gs-cover: sweep lines + elevation → UAV poses whose 2.5D detection sets cover every line.
 #include "core/cli.h"
 #include "core/formats_io.h"
+#include "core/limits.h"
 #include "core/map_io.h"
 #include "core/output.h"
 #include "core/raster_io.h"
@@ -11,6 +12,7 @@ int main(int argc, char** argv) {
   struct {
     std::string input, map, output, coverage;
     int threads = 0;
+    size_t max_cells = gs::kDefaultMaxCells;
     gs::MissionOptions mission;
   } opt;
   const std::vector<std::string>& keys = gs::stage_parameter_keys("cover");
@@ -24,12 +26,13 @@ int main(int argc, char** argv) {
         gs::add_output_option(app, opt.output, "UAV poses per step (gs-poses/1)");
         app.add_option("--coverage", opt.coverage,
                        "Also write a GeoTIFF counting how many poses see each cell over the mission");
-        app.add_option("--threads", opt.threads, "Worker threads (0: one per core)")->check(CLI::NonNegativeNumber);
+        app.add_option("--threads", opt.threads, "Worker threads (0: one per core)")->check(gs::non_negative_number());
+        gs::add_max_cells_option(app, opt.max_cells);
         gs::add_mission_options(app, opt.mission, keys);
       },
       [&](gs::ToolContext& ctx) {
         gs::SweepPlan sweep = gs::read_sweep_file(opt.input);
-        gs::LoadedMap map = gs::load_map(opt.map);
+        gs::LoadedMap map = gs::load_map(opt.map, opt.max_cells);
         gs::Mission mission = gs::resolve_mission(opt.mission, &map.spec);
         gs::cover::CoverOptions options;
         options.threads = opt.threads;

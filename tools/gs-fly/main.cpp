@@ -2,6 +2,7 @@
 #include "core/cli.h"
 #include "core/flight_log.h"
 #include "core/formats_io.h"
+#include "core/limits.h"
 #include "core/map_io.h"
 #include "core/output.h"
 #include "core/terrain.h"
@@ -11,6 +12,7 @@ int main(int argc, char** argv) {
   struct {
     std::string input, map, output, log;
     gs::fly::FlyOptions fly;
+    size_t max_cells = gs::kDefaultMaxCells;
     gs::MissionOptions mission;
   } opt;
   const std::vector<std::string>& keys = gs::stage_parameter_keys("fly");
@@ -25,22 +27,23 @@ int main(int argc, char** argv) {
         gs::add_output_option(app, opt.output, "Flight statistics (gs-flight/1)");
         app.add_option("--log", opt.log, "Flight log CSV, one row per UAV per sample")->required();
         app.add_option("--physics-rate", opt.fly.physics_rate, "Integration and control rate [Hz], >= 200")
-            ->check(CLI::Range(200.0, 100000.0))
+            ->check(gs::number_between(200, 100000))
             ->capture_default_str();
         app.add_option("--log-rate", opt.fly.log_rate, "Flight log rate [Hz]")
-            ->check(CLI::PositiveNumber)
+            ->check(gs::positive_number())
             ->capture_default_str();
         app.add_option("--position-tolerance", opt.fly.position_tolerance, "Waypoint reached within [m]")
-            ->check(CLI::PositiveNumber)
+            ->check(gs::positive_number())
             ->capture_default_str();
         app.add_option("--speed-tolerance", opt.fly.speed_tolerance, "... and below [m/s]")
-            ->check(CLI::PositiveNumber)
+            ->check(gs::positive_number())
             ->capture_default_str();
+        gs::add_max_cells_option(app, opt.max_cells);
         gs::add_mission_options(app, opt.mission, keys);
       },
       [&](gs::ToolContext& ctx) {
         gs::Plan plan = gs::read_plan_file(opt.input);
-        gs::LoadedMap map = gs::load_map(opt.map);
+        gs::LoadedMap map = gs::load_map(opt.map, opt.max_cells);
         gs::Mission mission = gs::resolve_mission(opt.mission, &map.spec);
         gs::fly::FlightResult flight = gs::fly::fly_plan(plan, map.terrain, mission, opt.fly);
         std::vector<gs::InputRef> inputs = gs::collect_inputs({opt.input}, &map, opt.mission);

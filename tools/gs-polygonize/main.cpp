@@ -1,6 +1,7 @@
 // gs-polygonize: elevation map → reachable free space → alpha-shape polygon with holes.
 #include "core/cli.h"
 #include "core/formats_io.h"
+#include "core/limits.h"
 #include "core/map_io.h"
 #include "core/output.h"
 #include "core/raster_io.h"
@@ -10,6 +11,7 @@
 int main(int argc, char** argv) {
   struct {
     std::string map, output, free_space;
+    size_t max_cells = gs::kDefaultMaxCells;
     gs::MissionOptions mission;
   } opt;
   const std::vector<std::string>& keys = gs::stage_parameter_keys("polygonize");
@@ -24,10 +26,11 @@ int main(int argc, char** argv) {
         app.add_option("--free-space", opt.free_space,
                        "Also write the free-space raster (GeoTIFF: 0 not traversable, 1 traversable but "
                        "unreachable, 2 reachable)");
+        gs::add_max_cells_option(app, opt.max_cells);
         gs::add_mission_options(app, opt.mission, keys);
       },
       [&](gs::ToolContext& ctx) {
-        gs::LoadedMap map = gs::load_map(opt.map);
+        gs::LoadedMap map = gs::load_map(opt.map, opt.max_cells);
         gs::Mission mission = gs::resolve_mission(opt.mission, &map.spec);
         gs::polygonize::PolygonizeStats stats;
         gs::PolygonWithHoles polygon =

@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "core/flight_log.h"
 #include "core/formats_io.h"
+#include "core/limits.h"
 #include "core/map_io.h"
 #include "core/terrain.h"
 #include "render/render.h"
@@ -14,6 +15,7 @@ int main(int argc, char** argv) {
     std::string map, polygon, simple, sweep, poses, plan, flight, output;
     int contamination_frames = 9;
     bool animation = false;
+    size_t max_cells = gs::kDefaultMaxCells;
     gs::MissionOptions mission;
   } opt;
   const std::vector<std::string> keys = {"flight_height", "sensor_range", "target_height"};
@@ -34,12 +36,13 @@ int main(int argc, char** argv) {
             ->check(CLI::Range(1, 36));
         app.add_flag("--animation", opt.animation, "Also write flight.gif (needs --plan or --flight-log)");
         app.add_option("-o,--output", opt.output, "Folder for the pictures (created if missing)")->required();
+        gs::add_max_cells_option(app, opt.max_cells);
         gs::add_mission_options(app, opt.mission, keys);
       },
       [&](gs::ToolContext& ctx) {
         if (opt.animation && opt.plan.empty() && opt.flight.empty())
           throw gs::UsageError("--animation needs --plan or --flight-log");
-        gs::LoadedMap map = gs::load_map(opt.map);
+        gs::LoadedMap map = gs::load_map(opt.map, opt.max_cells);
         std::optional<gs::PolygonWithHoles> polygon;
         std::optional<gs::SimplePolygon> simple;
         std::optional<gs::SweepPlan> sweep;

@@ -1,6 +1,7 @@
 // gs-simplify: polygon with holes → Douglas–Peucker → holes bridged into one weakly simple polygon.
 #include "core/cli.h"
 #include "core/formats_io.h"
+#include "core/limits.h"
 #include "core/map_io.h"
 #include "core/output.h"
 #include "core/terrain.h"
@@ -9,6 +10,7 @@
 int main(int argc, char** argv) {
   struct {
     std::string input, output;
+    size_t max_vertices = gs::kDefaultMaxPolygonVertices;
     gs::MissionOptions mission;
   } opt;
   const std::vector<std::string>& keys = gs::stage_parameter_keys("simplify");
@@ -20,6 +22,7 @@ int main(int argc, char** argv) {
       [&](CLI::App& app) {
         app.add_option("polygon", opt.input, "Polygon file (gs-polygon/1)")->required();
         gs::add_output_option(app, opt.output, "Simplified, bridged polygon (gs-simple/1)");
+        gs::add_max_vertices_option(app, opt.max_vertices, "polygons");
         gs::add_mission_options(app, opt.mission, keys);
       },
       [&](gs::ToolContext& ctx) {
@@ -27,6 +30,14 @@ int main(int argc, char** argv) {
         gs::JsonView root(doc, opt.input);
         const double resolution = root["parameters"]["resolution"].positive();
         gs::PolygonWithHoles polygon = gs::read_polygon_file(opt.input);
+        size_t vertices = polygon.outer.size();
+        for (const auto& h : polygon.holes) vertices += h.size();
+        gs::check_vertex_limit(opt.input, vertices, opt.max_vertices);
+        try {
+          gs::simplify::validate(polygon);
+        } catch (const gs::Error& e) {
+          throw gs::Error(opt.input, e.what());
+        }
         gs::Mission mission = gs::resolve_mission(opt.mission, nullptr);
         gs::simplify::SimplifyStats stats;
         gs::SimplePolygon simple = gs::simplify::simplify(polygon, mission.epsilon * resolution,

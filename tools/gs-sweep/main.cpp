@@ -2,6 +2,7 @@
 #include "core/cli.h"
 #include "core/error.h"
 #include "core/formats_io.h"
+#include "core/limits.h"
 #include "core/map_io.h"
 #include "core/output.h"
 #include "core/terrain.h"
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
     std::string input, output, order_file;
     std::string method = "choice-set";
     size_t exact_max_edges = 20;
+    size_t max_vertices = gs::kDefaultMaxSweepVertices;
     gs::MissionOptions mission;
   } opt;
   const std::vector<std::string>& keys = gs::stage_parameter_keys("sweep");
@@ -45,12 +47,19 @@ int main(int argc, char** argv) {
             ->check(CLI::ExistingFile);
         app.add_option("--exact-max-edges", opt.exact_max_edges, "Largest polygon the exact method accepts")
             ->capture_default_str();
+        gs::add_max_vertices_option(app, opt.max_vertices, "bridged polygons");
         gs::add_mission_options(app, opt.mission, keys);
       },
       [&](gs::ToolContext& ctx) {
         if ((opt.method == "given") != !opt.order_file.empty())
           throw gs::UsageError("--order goes with --method given, and --method given needs --order");
         gs::SimplePolygon simple = gs::read_simple_file(opt.input);
+        gs::check_vertex_limit(opt.input, simple.bridged.size(), opt.max_vertices);
+        try {
+          gs::sweep::check_polygon(simple.bridged);
+        } catch (const gs::Error& e) {
+          throw gs::Error(opt.input, e.what());
+        }
         gs::Mission mission = gs::resolve_mission(opt.mission, nullptr);
         gs::sweep::SweepOptions options;
         options.method = opt.method;

@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "core/flight_log.h"
 #include "core/formats_io.h"
+#include "core/limits.h"
 #include "core/map_io.h"
 #include "core/output.h"
 #include "core/terrain.h"
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
   struct {
     std::string input, map, output;
     int threads = 0;
+    size_t max_cells = gs::kDefaultMaxCells;
     gs::MissionOptions mission;
   } opt;
   const std::vector<std::string> keys = {"flight_height", "sensor_range", "target_height"};
@@ -47,11 +49,12 @@ int main(int argc, char** argv) {
         app.add_option("input", opt.input, "Flight log (CSV from gs-fly) or team plan (gs-plan/1)")->required();
         app.add_option("--map", opt.map, "Map description (gs-map/1)")->required();
         gs::add_output_option(app, opt.output, "Verification report (gs-verify/1)");
-        app.add_option("--threads", opt.threads, "Worker threads (0: one per core)")->check(CLI::NonNegativeNumber);
+        app.add_option("--threads", opt.threads, "Worker threads (0: one per core)")->check(gs::non_negative_number());
+        gs::add_max_cells_option(app, opt.max_cells);
         gs::add_mission_options(app, opt.mission, keys);
       },
       [&](gs::ToolContext& ctx) {
-        gs::LoadedMap map = gs::load_map(opt.map);
+        gs::LoadedMap map = gs::load_map(opt.map, opt.max_cells);
         gs::Mission mission = gs::resolve_mission(opt.mission, &map.spec);
         gs::verify::VerifyOptions options;
         options.threads = opt.threads;
