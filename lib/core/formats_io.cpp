@@ -15,7 +15,7 @@ Json ring_json(const Ring& ring) {
 
 Ring read_ring(const JsonView& v, size_t min_size) {
   size_t n = v.array_size();
-  if (n < min_size) v.fail("must have at least " + std::to_string(min_size) + " points");
+  if (n < min_size) v.fail("must have at least " + std::to_string(min_size) + (min_size == 1 ? " point" : " points"));
   Ring ring;
   ring.reserve(n);
   for (size_t i = 0; i < n; ++i) ring.push_back(v[i].point2());

@@ -40,13 +40,14 @@ std::string short_parse_message(const std::string& what) {
   std::string msg = pos != std::string::npos ? what.substr(pos)
                     : what.rfind(": ") != std::string::npos ? what.substr(what.rfind(": ") + 2)
                                                             : what;
-  // The message quotes what was read last, which may hold newlines: errors are one line.
+  // The message quotes what was read last, which may hold newlines or binary bytes: errors are
+  // one line of text.
   std::string out;
   for (char c : msg) {
     if (c == '\n') out += "\\n";
     else if (c == '\r') out += "\\r";
     else if (c == '\t') out += "\\t";
-    else if (static_cast<unsigned char>(c) < 0x20) out += '?';
+    else if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) out += '?';  // binary
     else out += c;
   }
   return out;
@@ -77,6 +78,19 @@ Json parse_json(const std::string& text, const std::string& name) {
   } catch (const Json::parse_error& e) {
     throw Error(name, line_and_column(text, e.byte == 0 ? 0 : e.byte - 1) + ": " +
                           short_parse_message(e.what()));
+  } catch (const Json::out_of_range& e) {
+    // "number overflow parsing '1e999'": no position comes with it, so find the literal.
+    const std::string what = e.what();
+    const size_t open = what.find('\''), close = what.rfind('\'');
+    if (open != std::string::npos && close > open) {
+      const std::string literal = what.substr(open + 1, close - open - 1);
+      const size_t at = text.find(literal);
+      throw Error(name, (at != std::string::npos ? line_and_column(text, at) + ": " : std::string()) + "number " +
+                            literal + " is out of range");
+    }
+    throw Error(name, short_parse_message(what));
+  } catch (const Json::exception& e) {
+    throw Error(name, short_parse_message(e.what()));
   }
   if (!duplicate.empty()) throw Error(name, "duplicate key \"" + duplicate + "\"");
   return j;
