@@ -1,9 +1,11 @@
 #include "assign/assign.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "core/error.h"
+#include "core/terrain.h"
 
 namespace gs::assign {
 
@@ -33,6 +35,14 @@ Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission&
                               " given for a team of " + std::to_string(n));
   if (!explicit_launch && poses.steps.front().poses.empty())
     throw Error("poses", "the first step has no poses, so it cannot give the launch positions");
+  // A pose off the map has no terrain to fly over (and one far off would take forever to fly to).
+  for (size_t t = 0; t < steps; ++t)
+    for (size_t j = 0; j < poses.steps[t].poses.size(); ++j) {
+      const Point3& p = poses.steps[t].poses[j].position;
+      const std::string what = "poses: step " + std::to_string(t) + ", pose " + std::to_string(j);
+      if (!std::isfinite(p.z)) throw Error(what + ": height is not finite");
+      require_on_raster(terrain, p.x, p.y, what);
+    }
   const MotionLimits limits = MotionLimits::of(mission);
 
   Plan plan;

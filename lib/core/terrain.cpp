@@ -1,6 +1,7 @@
 #include "core/terrain.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "core/error.h"
 #include "core/map_io.h"
@@ -51,6 +52,20 @@ LoadedMap load_map(const std::filesystem::path& map_json, size_t max_cells) {
   t.terrain = classify(t.height, mask.empty() ? nullptr : &mask, m.spec);
   t.reachable = reachable_free_space(t.terrain, m.spec.start);
   return m;
+}
+
+void require_on_raster(const Terrain25D& terrain, const double x, const double y, const std::string& what) {
+  const GeoTransform& g = terrain.geo;
+  const double x0 = g.origin_x, x1 = g.origin_x + terrain.height.cols * g.resolution;
+  const double y1 = g.origin_y, y0 = g.origin_y - terrain.height.rows * g.resolution;
+  if (std::isfinite(x) && std::isfinite(y) && x >= x0 && x < x1 && y > y0 && y <= y1) return;
+  auto fmt = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.10g", v);
+    return std::string(buf);
+  };
+  throw Error(what + " (" + fmt(x) + ", " + fmt(y) + ") lies outside the elevation raster, which spans x " +
+              fmt(x0) + " to " + fmt(x1) + ", y " + fmt(y0) + " to " + fmt(y1));
 }
 
 std::vector<InputRef> collect_inputs(const std::vector<std::string>& files, const LoadedMap* map,

@@ -41,6 +41,10 @@ struct LoadedMap {
 // Reads map.json, its rasters, classifies and finds E. Throws gs::Error on any bad input.
 LoadedMap load_map(const std::filesystem::path& map_json, size_t max_cells = 0 /* 0: default */);
 
+// Throws gs::Error("<what> (x, y) lies outside the elevation raster, which spans x a to b, y c
+// to d") unless world point (x, y) is finite and inside the raster of `terrain`.
+void require_on_raster(const Terrain25D& terrain, double x, double y, const std::string& what);
+
 // What an output lists as its "inputs": the given files, then the map's files, then the mission
 // files the parameters came from.
 std::vector<InputRef> collect_inputs(const std::vector<std::string>& files, const LoadedMap* map,

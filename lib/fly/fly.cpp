@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/motion.h"
+#include "core/terrain.h"
 
 namespace gs::fly {
 
@@ -73,6 +74,14 @@ struct Uav {
 FlightResult fly_plan(const Plan& plan, const Terrain25D& terrain, const Mission& mission,
                       const FlyOptions& opt) {
   validate(plan, opt);
+  // A waypoint off the map has no terrain to fly over (and one far off would take forever).
+  for (size_t i = 0; i < plan.uavs.size(); ++i) {
+    const auto& w = plan.uavs[i].waypoints;
+    for (size_t k = 0; k < w.size(); ++k)
+      require_on_raster(terrain, w[k].x, w[k].y, "plan: UAV " + std::to_string(i) + ", step " + std::to_string(k));
+  }
+  for (size_t i = 0; i < plan.launch.size(); ++i)
+    require_on_raster(terrain, plan.launch[i].x, plan.launch[i].y, "plan: launch position of UAV " + std::to_string(i));
   const size_t n = plan.uavs.size();
   const size_t steps = plan.uavs.front().waypoints.size();
   const MotionLimits limits = MotionLimits::of(mission);

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/flight_log.h"
+#include "core/terrain.h"
 #include "verify/cause.h"
 
 namespace gs::verify {
@@ -109,6 +110,14 @@ VerifyReport verify_trajectories(const Terrain25D& terrain, const Mission& missi
   if (terrain.reachable.cols != terrain.height.cols || terrain.reachable.rows != terrain.height.rows ||
       terrain.reachable.size() == 0)
     throw Error("verify: the terrain has no reachable free space E");
+  // Every sample on the map, named as the input gives it (the replay would only see the first
+  // interpolated point beyond the edge).
+  for (size_t i = 0; i < trajectories.size(); ++i)
+    for (const auto& p : trajectories[i]) {
+      char when[80];
+      std::snprintf(when, sizeof when, "UAV %zu at t = %.10g s", i, p.t);
+      require_on_raster(terrain, p.x, p.y, when);
+    }
   visibility::DetectionSets sets(terrain, mission);
   const double gap = options.gap_distance > 0 ? options.gap_distance : 2 * mission.sensor_range;
   VerifyReport report;
