@@ -6,7 +6,7 @@ set(GS_TOOLS gs-polygonize gs-simplify gs-sweep gs-cover gs-assign gs-fly gs-ver
 add_test(NAME cli_bad_inputs
          COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_cases.py ${GS_BIN}
                  ${PROJECT_SOURCE_DIR}/tests/bad-inputs/cases.json)
-set_tests_properties(cli_bad_inputs PROPERTIES LABELS cli TIMEOUT 600)
+set_tests_properties(cli_bad_inputs PROPERTIES LABELS "cli;bad-inputs" TIMEOUT 600)
 
 file(GLOB map_files ${PROJECT_SOURCE_DIR}/maps/*/map.json ${PROJECT_SOURCE_DIR}/maps/*/mission.json)
 add_test(NAME schema_bundled_maps COMMAND ${DEBIAN_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/validate-json ${map_files})
@@ -29,3 +29,16 @@ foreach(map corridor corridor-grooves)
                    ${CMAKE_BINARY_DIR}/pipeline ${map})
   set_tests_properties(pipeline_${map} PROPERTIES LABELS pipeline TIMEOUT 900)
 endforeach()
+
+# Stopping a tool (SIGINT, SIGTERM, SIGKILL) leaves the old output or the complete new one, and
+# Makefile.pipeline resumes after a kill to the same bytes as an uninterrupted run.
+add_test(NAME cli_interrupt
+         COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_test.py ${PROJECT_SOURCE_DIR} ${GS_BIN}
+                 ${CMAKE_BINARY_DIR}/interrupt)
+set_tests_properties(cli_interrupt PROPERTIES LABELS "cli;interrupt" TIMEOUT 600)
+
+# The corridor chain three times, with --threads 1 and 2: every output byte-identical.
+add_test(NAME cli_determinism
+         COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.py ${PROJECT_SOURCE_DIR} ${GS_BIN}
+                 ${CMAKE_BINARY_DIR}/determinism)
+set_tests_properties(cli_determinism PROPERTIES LABELS "cli;determinism" TIMEOUT 600)
