@@ -1,5 +1,6 @@
 #include "core/map_io.h"
 
+#include "core/cli.h"
 #include "core/error.h"
 
 namespace gs {
@@ -114,8 +115,8 @@ void add_mission_options(CLI::App& app, MissionOptions& options, const std::vect
     auto* opt = app.add_option_function<double>(
         "--" + flag_name(p.key), [&options, key](const double& v) { options.flags[key] = v; },
         std::string(p.description) + " [" + p.unit + "]");
-    opt->check(key == "line_step" || key == "cover_margin" ||
-        key == "cover_band" ? CLI::NonNegativeNumber : CLI::PositiveNumber);
+    const bool may_be_zero = key == "line_step" || key == "cover_margin" || key == "cover_band";
+    opt->check(may_be_zero ? non_negative_number() : positive_number());
   }
 }
 
