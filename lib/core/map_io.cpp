@@ -142,7 +142,7 @@ const std::vector<std::string>& stage_parameter_keys(const std::string& stage) {
       {"polygonize", {"alpha"}},
       {"simplify", {"epsilon", "min_hole_area"}},
       {"sweep", {"sensor_range", "line_step"}},
-      {"cover", {"flight_height", "sensor_range", "target_height", "cover_margin", "cover_band"}},
+      {"cover", {"flight_height", "sensor_range", "target_height", "epsilon", "cover_margin", "cover_band"}},
       {"assign", {"max_speed", "max_acceleration", "clearance"}},
       {"fly", {"max_speed", "max_acceleration", "clearance"}},
       {"verify", {"flight_height", "sensor_range", "target_height"}},

@@ -66,10 +66,11 @@ void traverse(double ax, double ay, double bx, double by, double arc0, double le
 
 }  // namespace
 
-CoverOptions with_mission(CoverOptions options, const Mission& mission) {
+CoverOptions with_mission(CoverOptions options, const Mission& mission, double resolution) {
   options.line.margin = mission.cover_margin;
   options.line.band = mission.cover_band;
-  options.extension = mission.sensor_range;
+  // Douglas–Peucker moves the boundary by at most epsilon cells: one cell more covers the rest.
+  options.extension = (mission.epsilon + 1) * resolution;
   return options;
 }
 
@@ -327,7 +328,7 @@ PoseSet cover_sweep(const visibility::DetectionSets& sets, const SweepPlan& swee
 PoseSet cover_sweep(const Terrain25D& terrain, const SweepPlan& sweep, const Mission& mission,
                     const CoverOptions& options) {
   visibility::DetectionSets sets(terrain, mission);
-  return cover_sweep(sets, sweep, with_mission(options, mission));
+  return cover_sweep(sets, sweep, with_mission(options, mission, terrain.geo.resolution));
 }
 
 Grid<uint16_t> coverage_counts(const visibility::DetectionSets& sets, const PoseSet& poses) {

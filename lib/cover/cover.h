@@ -65,8 +65,10 @@ struct CoverOptions {
 };
 
 // The options the pipeline uses: margin = mission.cover_margin, band = mission.cover_band,
-// extension = s_range.
-CoverOptions with_mission(CoverOptions options, const Mission& mission);
+// extension = (epsilon + 1) cells (Douglas–Peucker moves the boundary by at most epsilon cells;
+// a longer extension, s_range, broke town's guarantee: it ran lines along walls and past bridge
+// ends and changed the assignment for the worse).
+CoverOptions with_mission(CoverOptions options, const Mission& mission, double resolution);
 
 struct LineCell {
   Cell cell;

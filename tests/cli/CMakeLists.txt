@@ -14,16 +14,16 @@ set_tests_properties(schema_bundled_maps PROPERTIES LABELS schema)
 
 # The maps the full pipeline test below does not cover (Freiburg has no golden files: it is
 # validated only) through the stages listed in tests/golden/FILES, compared with tests/golden/<map>/.
-foreach(map town freiburg)
+foreach(map freiburg)
   add_test(NAME golden_${map}
            COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/golden_test.sh ${PROJECT_SOURCE_DIR} ${GS_BIN}
                    ${CMAKE_BINARY_DIR}/golden ${map})
   set_tests_properties(golden_${map} PROPERTIES LABELS golden TIMEOUT 900)
 endforeach()
 
-# The whole chain on the corridors: every output validated against its schema, the guarantee
+# The whole chain on the corridors and town: every output validated against its schema, the guarantee
 # verified by replay, every stage compared with tests/golden/<map>/.
-foreach(map corridor corridor-grooves)
+foreach(map corridor corridor-grooves town)
   add_test(NAME pipeline_${map}
            COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/pipeline_test.sh ${PROJECT_SOURCE_DIR} ${GS_BIN}
                    ${CMAKE_BINARY_DIR}/pipeline ${map})

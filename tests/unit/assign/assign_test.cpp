@@ -54,29 +54,53 @@ void check_invariants(const gs::PoseSet& poses, const gs::Plan& plan, const gs::
     ASSERT_EQ(plan.uavs[i].pose.size(), steps);
     at[i] = default_launch ? plan.uavs[i].waypoints[0] : plan.launch[i];
   }
+  // Where UAV i takes its next pose at or after step s (nullptr: never again).
+  auto next_pose = [&](size_t i, size_t s) -> const Point3* {
+    for (size_t k = s; k < steps; ++k)
+      if (plan.uavs[i].pose[k] >= 0) return &poses.steps[k].poses[static_cast<size_t>(plan.uavs[i].pose[k])].position;
+    return nullptr;
+  };
   for (size_t s = 0; s < steps; ++s) {
     const auto& targets = poses.steps[s].poses;
     std::vector<int> taken(targets.size(), 0);
-    double next = start;
+    std::vector<double> travel(n, 0);
+    int phases = 0;
     for (size_t i = 0; i < n; ++i) {
       const auto& u = plan.uavs[i];
+      ASSERT_EQ(u.phase.size(), steps);
+      ASSERT_GE(u.phase[s], 0);
+      ASSERT_LT(u.phase[s], static_cast<int>(n));
+      phases = std::max(phases, u.phase[s] + 1);
       const int k = u.pose[s];
       ASSERT_GE(k, -1);
       ASSERT_LT(k, static_cast<int>(targets.size()));
-      double travel = 0;
       if (k >= 0) {
         ++taken[k];
         EXPECT_EQ(u.waypoints[s], targets[k].position);
-        const auto tr = gs::plan_transfer(at[i], targets[k].position, t, m);
-        travel = tr.duration();
-        distance += tr.distance();
+      } else if (s > 0 && u.pose[s - 1] < 0 && next_pose(i, s)) {
+        EXPECT_EQ(u.waypoints[s], *next_pose(i, s)) << "an idle UAV flies ahead to its next pose";
       } else {
-        EXPECT_EQ(u.waypoints[s], at[i]) << "a UAV without a pose holds where it is";
+        EXPECT_EQ(u.waypoints[s], at[i]) << "a UAV that has just left a line holds where it is";
       }
-      EXPECT_NEAR(u.planned_arrival[s], start + travel, 1e-9);
-      next = std::max(next, u.planned_arrival[s]);
-      at[i] = u.waypoints[s];
+      if (s > 0 || !default_launch) {
+        const auto tr = gs::plan_transfer(at[i], u.waypoints[s], t, m);
+        travel[i] = tr.duration();
+        distance += tr.distance();
+      }
     }
+    // Phase p departs when every lower phase has arrived.
+    double departure = start, next = start;
+    for (int p = 0; p < phases; ++p) {
+      double end = departure;
+      for (size_t i = 0; i < n; ++i) {
+        if (plan.uavs[i].phase[s] != p) continue;
+        EXPECT_NEAR(plan.uavs[i].planned_arrival[s], departure + travel[i], 1e-9) << "step " << s << " uav " << i;
+        end = std::max(end, departure + travel[i]);
+      }
+      departure = end;
+      next = std::max(next, end);
+    }
+    for (size_t i = 0; i < n; ++i) at[i] = plan.uavs[i].waypoints[s];
     for (size_t k = 0; k < targets.size(); ++k) EXPECT_EQ(taken[k], 1) << "step " << s << " pose " << k;
     start = next;
   }
@@ -102,14 +126,17 @@ TEST(AssignPlan, EachStepMinimisesTotalTravelTime) {
   for (uint32_t seed = 11; seed <= 16; ++seed) {
     const auto poses = gs::testing::random_pose_set(seed, 8, 6, 30.0, 6.0);
     const auto plan = assign_plan(poses, terrain, m);
+    // The matrix is built from where each UAV last held a pose (idle UAVs fly ahead later).
+    std::vector<Point3> held;
+    for (const auto& u : plan.uavs) held.push_back(u.waypoints[0]);
     for (size_t s = 1; s < poses.steps.size(); ++s) {
-      std::vector<Point3> from;
-      for (const auto& u : plan.uavs) from.push_back(u.waypoints[s - 1]);
-      double step_start = 0;
-      for (const auto& u : plan.uavs) step_start = std::max(step_start, u.planned_arrival[s - 1]);
+      for (size_t i = 0; i < plan.uavs.size(); ++i)
+        if (plan.uavs[i].pose[s - 1] >= 0) held[i] = plan.uavs[i].waypoints[s - 1];
       double chosen = 0;
-      for (const auto& u : plan.uavs) chosen += u.planned_arrival[s] - step_start;
-      EXPECT_NEAR(chosen, best_step_time(from, poses.steps[s].poses, terrain, m), 1e-9)
+      for (size_t i = 0; i < plan.uavs.size(); ++i)
+        if (plan.uavs[i].pose[s] >= 0)
+          chosen += gs::plan_transfer(held[i], plan.uavs[i].waypoints[s], terrain, m).duration();
+      EXPECT_NEAR(chosen, best_step_time(held, poses.steps[s].poses, terrain, m), 1e-9)
           << "seed " << seed << " step " << s;
     }
   }

@@ -43,9 +43,12 @@ std::vector<Point2> samples(const Polyline& l, double spacing) {
   return out;
 }
 
+// Guard lines (bridges watched while open) stand still and appear where a bridge opens: the δ
+// bound is about the moving lines.
 double to_lines(const Point2& p, const SweepStep& s) {
   double best = 1e300;
   for (const auto& l : s.lines) {
+    if (l.guard) continue;
     if (l.points.size() == 1) best = std::min(best, std::hypot(p.x() - l.points[0].x(), p.y() - l.points[0].y()));
     for (size_t i = 0; i + 1 < l.points.size(); ++i) best = std::min(best, point_segment(p, l.points[i], l.points[i + 1]));
   }
@@ -61,14 +64,15 @@ double sampled_distance(const SweepStep& a, const SweepStep& b, double spacing) 
   double h = 0;
   for (const auto& [from, to] : {std::make_pair(&a, &b), std::make_pair(&b, &a)})
     for (const auto& l : from->lines)
-      if (!zero_length(l.points))
+      if (!zero_length(l.points) && !l.guard)
         for (const auto& q : samples(l.points, spacing)) h = std::max(h, to_lines(q, *to));
   return h;
 }
 
 std::vector<Polyline> lines_of(const SweepStep& s) {
   std::vector<Polyline> out;
-  for (const auto& l : s.lines) out.push_back(l.points);
+  for (const auto& l : s.lines)
+    if (!l.guard) out.push_back(l.points);
   return out;
 }
 
@@ -94,6 +98,10 @@ Checked check_plan(const BridgedPolygon& p, const SweepPlan& plan, double delta,
     const auto& s = plan.steps[t];
     for (const auto& l : s.lines) {
       EXPECT_GE(l.cost, 0);
+      if (l.guard) {
+        EXPECT_EQ(l.points.size(), 2u) << what << " step " << t << ": a guard is one bridge segment";
+        EXPECT_GE(s.event, 0) << what << " step " << t << ": guards belong to split events";
+      }
       if (inside_spacing <= 0) continue;
       if (changed_only && t > 0) {
         bool old = false;
