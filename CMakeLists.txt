@@ -18,9 +18,17 @@ if(CCACHE_PROGRAM)
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-unused-parameter)
-if(GS_SANITIZE)
+if(GS_SANITIZE OR GS_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(GS_FUZZ)
+  # Coverage feedback for libFuzzer in all our code; only the harnesses link libFuzzer's main
+  # (tests/fuzz/). scripts/fuzz configures this build in build-fuzz/.
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GS_FUZZ needs clang (configure with -DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # CGAL's configuration would otherwise force its own build type warnings and flags.
@@ -47,3 +55,6 @@ enable_testing()
 add_subdirectory(lib)
 add_subdirectory(tools)
 add_subdirectory(tests)
+if(GS_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
