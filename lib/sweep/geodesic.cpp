@@ -186,9 +186,11 @@ void Geodesic::build_edge_fields() {
       if (visible(corner_site(reflex_[i]), f)) init_[a * r + i] = dist(p, f.p);
     }
     // Dense Dijkstra: the reflex graph is small and often dense.
-    double* g = &g_[a * r];
-    int* pred = &pred_[a * r];
-    std::copy(&init_[a * r], &init_[a * r] + r, g);
+    // Through data(): a convex polygon has no reflex corners (r = 0), and &g_[0] of an empty
+    // vector is undefined behaviour (UBSan: reference binding to null pointer).
+    double* g = g_.data() + a * r;
+    int* pred = pred_.data() + a * r;
+    std::copy(init_.data() + a * r, init_.data() + a * r + r, g);
     std::vector<char> done(r, 0);
     for (size_t it = 0; it < r; ++it) {
       size_t best = r;
@@ -253,7 +255,7 @@ void Geodesic::distances_to(const Site& s, std::vector<double>& d, std::vector<S
   for (int a = 0; a < n; ++a) {
     double best = kInfinity;
     Source bs;
-    const double* g = &g_[a * r];
+    const double* g = g_.data() + a * r;
     for (size_t i = 0; i < r; ++i)
       if (vis[i] && g[i] + leg[i] < best) {
         best = g[i] + leg[i];
@@ -293,7 +295,7 @@ Polyline Geodesic::path_to(int a, const Site& s) const {
   // A point of e_a itself (a constructed one is only within rounding of its edge).
   if (s.edge == a || s.corner == a || s.corner == wrap(a + 1)) return {s.p};
   const size_t r = reflex_.size();
-  const double* g = &g_[a * r];
+  const double* g = g_.data() + a * r;
   double best = kInfinity;
   int via = -1;  // index into reflex_, or -1: straight from e_a
   for (size_t i = 0; i < r; ++i) {
