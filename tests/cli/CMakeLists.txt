@@ -27,8 +27,17 @@ foreach(map corridor corridor-grooves town)
   add_test(NAME pipeline_${map}
            COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/pipeline_test.sh ${PROJECT_SOURCE_DIR} ${GS_BIN}
                    ${CMAKE_BINARY_DIR}/pipeline ${map})
-  set_tests_properties(pipeline_${map} PROPERTIES LABELS pipeline TIMEOUT 900)
+  set_tests_properties(pipeline_${map} PROPERTIES LABELS pipeline TIMEOUT 900 FIXTURES_SETUP pipeline_${map})
 endforeach()
+
+# The 2.5D effect of the paper's Fig. 4 on the outputs the pipeline tests just made: with
+# identical parameters the grooves hide cells from the line's own poses, so corridor-grooves needs
+# more UAVs than corridor.
+add_test(NAME pipeline_fig4_grooves_need_more_uavs
+         COMMAND ${DEBIAN_PYTHON} -c "import json,sys; a,b=(json.load(open(f))['team_size'] for f in sys.argv[1:3]); print('corridor', a, 'corridor-grooves', b); sys.exit(0 if b > a else 1)"
+                 ${CMAKE_BINARY_DIR}/pipeline/corridor/poses.json ${CMAKE_BINARY_DIR}/pipeline/corridor-grooves/poses.json)
+set_tests_properties(pipeline_fig4_grooves_need_more_uavs PROPERTIES LABELS pipeline
+                     FIXTURES_REQUIRED "pipeline_corridor;pipeline_corridor-grooves")
 
 # Stopping a tool (SIGINT, SIGTERM, SIGKILL) leaves the old output or the complete new one, and
 # Makefile.pipeline resumes after a kill to the same bytes as an uninterrupted run.
