@@ -1,0 +1,87 @@
+// The band beside a line (cover_band) and lines continued into E beyond their ends.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "cover/cover.h"
+#include "testing/terrain_synthetic.h"
+
+namespace {
+
+using gs::Cell;
+using gs::Point2;
+using gs::Terrain;
+
+gs::Terrain25D open_field() {
+  auto t = gs::testing::flat_terrain(80, 80, 0.25);
+  t.reachable = gs::Grid<uint8_t>(80, 80, 1);
+  return t;
+}
+
+gs::Mission sensing() {
+  gs::Mission m;
+  m.sensor_range = 2.0;
+  return m;
+}
+
+// A horizontal line across the middle of the field, cells 20..59 of row 40.
+gs::Polyline middle_line(const gs::Terrain25D& t) {
+  const double y = t.geo.cell_centre(0, 40).y();
+  return {Point2(5.1, y), Point2(14.9, y)};
+}
+
+TEST(Band, CellsWithinTheWidthThroughFreeSpaceOnly) {
+  auto t = open_field();
+  // A wall just above the line: nothing beyond it is beside the line.
+  gs::testing::paint_block(t, 0, 37, 79, 37, 5.0f, Terrain::wall);
+  for (int c = 0; c < 80; ++c) t.reachable.at(c, 37) = 0;
+  const auto cells = gs::cover::rasterize_line(middle_line(t), t.geo, 80, 80);
+  const auto band = gs::cover::band_cells(cells, t, 1.0);
+  ASSERT_FALSE(band.empty());
+  for (const auto& b : band) {
+    for (const auto& c : cells) EXPECT_FALSE(c.cell == b.cell) << "line cells are not band cells";
+    EXPECT_GT(b.cell.row, 37) << "the band does not pass the wall";
+    EXPECT_LE(std::abs(b.cell.row - 40), 4) << "1 m is 4 cells";
+  }
+  // Below the line (no wall) the band reaches 4 rows.
+  bool reached = false;
+  for (const auto& b : band) reached = reached || b.cell.row == 44;
+  EXPECT_TRUE(reached);
+  for (size_t k = 1; k < band.size(); ++k) EXPECT_LE(band[k - 1].arc, band[k].arc);
+}
+
+TEST(Band, CoverSeesTheWholeBand) {
+  auto t = open_field();
+  gs::visibility::DetectionSets sets(t, sensing());
+  const auto cells = gs::cover::rasterize_line(middle_line(t), t.geo, 80, 80);
+  gs::cover::LineCoverParameters with_band{0.25, 1.0};
+  const auto poses = gs::cover::cover_line(sets, cells, with_band);
+  const auto plain = gs::cover::cover_line(sets, cells, gs::cover::LineCoverParameters{0.25, 0});
+  EXPECT_GT(poses.size(), plain.size()) << "a band of 1 m needs more poses than the line alone";
+  const double reach = (2.0 - 0.25) / 0.25;
+  auto seen = [&](const Cell& c) {
+    for (const Cell& p : poses) {
+      const double dc = c.col - p.col, dr = c.row - p.row;
+      if (dc * dc + dr * dr <= reach * reach + 1e-9 && sets.at(p).contains(c)) return true;
+    }
+    return false;
+  };
+  for (const auto& b : gs::cover::band_cells(cells, t, 1.0)) EXPECT_TRUE(seen(b.cell)) << b.cell.col << "," << b.cell.row;
+  for (const auto& c : cells) EXPECT_TRUE(seen(c.cell));
+}
+
+TEST(Extension, ContinuesIntoEUntilItsEdgeAndNoFurther) {
+  auto t = open_field();
+  // E ends 3 cells right of the line's end (column 62 and beyond are not in E).
+  for (int r = 0; r < 80; ++r)
+    for (int c = 62; c < 80; ++c) t.reachable.at(c, r) = 0;
+  const auto line = middle_line(t);
+  const auto cells = gs::cover::rasterize_line(line, t.geo, 80, 80);
+  const auto longer = gs::cover::extend_into_free_space(cells, line, t, 5.0);
+  EXPECT_EQ(longer.front().cell.col, cells.front().cell.col - 20) << "5 m to the left, all in E";
+  EXPECT_EQ(longer.back().cell.col, 61) << "stops at the last cell of E";
+  for (size_t k = 1; k < longer.size(); ++k) EXPECT_LE(longer[k - 1].arc, longer[k].arc);
+  EXPECT_EQ(gs::cover::extend_into_free_space(cells, line, t, 0).size(), cells.size());
+}
+
+}  // namespace
