@@ -9,6 +9,7 @@
 #include <climits>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <iostream>
 #include <mutex>
 
@@ -27,8 +28,22 @@ std::filesystem::path temporary_beside(const std::filesystem::path& target) {
   return dir.empty() ? std::filesystem::path(name) : dir / name;
 }
 
-// Temporaries of `target` left by a process that no longer exists (killed by SIGKILL): removed.
-// A name whose pid is alive, or that is not of our form, is left alone.
+// Whether `pid` names a process that can still write. A zombie cannot: a writer killed by SIGKILL
+// whose parent (make) was killed too stays a zombie until init reaps it, and in containers
+// whose init does not reap, that is forever.
+bool process_can_write(pid_t pid) {
+  if (::kill(pid, 0) != 0 && errno == ESRCH) return false;
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  if (!std::getline(stat, line)) return true;  // no /proc: trust kill()
+  const auto paren = line.rfind(')');        // the command name may itself hold spaces or ')'
+  if (paren == std::string::npos || paren + 2 >= line.size()) return true;
+  const char state = line[paren + 2];
+  return state != 'Z' && state != 'X';
+}
+
+// Temporaries of `target` left by a process that no longer runs (killed by SIGKILL): removed.
+// A name whose pid still runs, or that is not of our form, is left alone.
 void remove_stale_temporaries(const std::filesystem::path& target) {
   const std::string prefix = temporary_prefix(target), ext = target.extension().string();
   const auto dir = target.parent_path().empty() ? std::filesystem::path(".") : target.parent_path();
@@ -42,7 +57,7 @@ void remove_stale_temporaries(const std::filesystem::path& target) {
     if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos)
       continue;
     const pid_t pid = static_cast<pid_t>(std::stol(digits));
-    if (pid == ::getpid() || ::kill(pid, 0) == 0 || errno != ESRCH) continue;
+    if (pid == ::getpid() || process_can_write(pid)) continue;
     std::error_code ignored;
     std::filesystem::remove(it->path(), ignored);
   }

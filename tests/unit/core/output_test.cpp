@@ -84,6 +84,23 @@ TEST(AtomicOutput, RemovesTemporariesOfDeadProcessesOnly) {
   for (const auto& p : {alive, other}) fs::remove(p);
 }
 
+// A writer killed with its parent stays a zombie until init reaps it, which in some containers
+// is never: its temporary must count as stale all the same.
+TEST(AtomicFile, RemovesTemporariesOfZombies) {
+  fs::path target = scratch("zombie.tif");
+  pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  // Not reaped yet: wait until it is a zombie.
+  siginfo_t info{};
+  ASSERT_EQ(::waitid(P_PID, static_cast<id_t>(child), &info, WEXITED | WNOWAIT), 0);
+  const fs::path stale = target.parent_path() / (".zombie.tmp." + std::to_string(child) + ".tif");
+  std::ofstream(stale) << "partial";
+  { AtomicFile f(target); }
+  EXPECT_FALSE(fs::exists(stale));
+  int status = 0;
+  ::waitpid(child, &status, 0);
+}
+
 TEST(AtomicFile, TemporaryIsRemovedWhenTerminated) {
   fs::path target = scratch("killed.tif");
   int ready[2];
