@@ -1,5 +1,7 @@
 #include "core/json_io.h"
 
+#include <cctype>
+#include <climits>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -53,6 +55,21 @@ std::string short_parse_message(const std::string& what) {
   return out;
 }
 
+// Where the number token `number` stands in `text` as a whole token (not inside a longer number
+// or a string of digits), npos if nowhere.
+size_t find_number(const std::string& text, const std::string& number) {
+  auto part_of_number = [](char c) {
+    return std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '+' || c == 'e' || c == 'E';
+  };
+  if (number.empty()) return std::string::npos;
+  for (size_t at = text.find(number); at != std::string::npos; at = text.find(number, at + 1)) {
+    size_t end = at + number.size();
+    if ((at == 0 || !part_of_number(text[at - 1])) && (end == text.size() || !part_of_number(text[end])))
+      return at;
+  }
+  return std::string::npos;
+}
+
 }  // namespace
 
 Json parse_json(const std::string& text, const std::string& name) {
@@ -84,7 +101,7 @@ Json parse_json(const std::string& text, const std::string& name) {
     const size_t open = what.find('\''), close = what.rfind('\'');
     if (open != std::string::npos && close > open) {
       const std::string literal = what.substr(open + 1, close - open - 1);
-      const size_t at = text.find(literal);
+      const size_t at = find_number(text, literal);
       throw Error(name, (at != std::string::npos ? line_and_column(text, at) + ": " : std::string()) + "number " +
                             literal + " is out of range");
     }
@@ -168,6 +185,10 @@ double JsonView::non_negative() const {
 }
 
 long long JsonView::integer() const {
+  // Above LLONG_MAX nlohmann keeps an unsigned value, which get<long long>() would wrap around
+  // (18446744073709551615 would read as -1).
+  if (j_->is_number_unsigned() && j_->get<unsigned long long>() > static_cast<unsigned long long>(LLONG_MAX))
+    fail("must be an integer of at most " + std::to_string(LLONG_MAX));
   if (j_->is_number_integer()) return j_->get<long long>();
   if (j_->is_number_float()) {
     double v = j_->get<double>();
