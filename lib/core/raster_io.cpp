@@ -124,8 +124,13 @@ GdalHandle open_with_gdal(const std::string& path, size_t max_cells) {
   require_file(path);
   init_gdal();
   GdalHandle h;
-  h.ds = static_cast<GDALDataset*>(GDALOpen(path.c_str(), GA_ReadOnly));
-  if (!h.ds) throw Error(path, "cannot read raster: " + gdal_message("unknown format"));
+  // GeoTIFF only (DESIGN: elevation and masks are PNG or GeoTIFF; PNG goes through OpenCV).
+  // GDALOpen alone would try each of GDAL's ~200 drivers on whatever the file holds, among them
+  // VRT, which reads other files named inside it.
+  static const char* const drivers[] = {"GTiff", nullptr};
+  h.ds = static_cast<GDALDataset*>(GDALOpenEx(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, drivers,
+                                              nullptr, nullptr));
+  if (!h.ds) throw Error(path, "cannot read raster: " + gdal_message("not a GeoTIFF"));
   check_size(path, h.ds->GetRasterXSize(), h.ds->GetRasterYSize(), max_cells);
   if (h.ds->GetRasterCount() < 1) throw Error(path, "raster has no bands");
   return h;
@@ -154,6 +159,8 @@ Grid<float> read_height_raster(const std::string& path, RasterInfo* info, size_t
   meta.bands = h.ds->GetRasterCount();
   double gt[6];
   if (h.ds->GetGeoTransform(gt) == CE_None) {
+    for (double v : gt)
+      if (!std::isfinite(v)) throw Error(path, "georeferencing holds a number that is not finite");
     if (gt[2] != 0 || gt[4] != 0) throw Error(path, "rotated rasters are not supported");
     if (!(gt[1] > 0) || std::fabs(std::fabs(gt[5]) - gt[1]) > 1e-9 * gt[1])
       throw Error(path, "cells must be square with a positive size");

@@ -5,10 +5,13 @@
 #include <unistd.h>
 
 #include <climits>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
+
+#include <gdal_priv.h>
 
 #include "core/error.h"
 #include "core/flight_log.h"
@@ -75,6 +78,80 @@ TEST(FuzzRegressions, HugeUnsignedIntegerIsRefusedNotWrapped) {
   EXPECT_EQ(error_of([&] { root["pose"].integer_in(-1, 1 << 30); }),
             "p.json: /pose: must be an integer of at most 9223372036854775807");
   EXPECT_EQ(root["ok"].integer(), LLONG_MAX);
+}
+
+// ---- rasters ------------------------------------------------------------------------------------
+
+// A PNG whose header declares `cols` x `rows` cells and whose data is cut off: OpenCV allocated the
+// whole image before decoding anything and before the cell limit was checked, so 2 KB claiming
+// 30000 x 30000 cost gigabytes (an out-of-memory under the fuzzer's limit).
+std::string png_claiming(uint32_t cols, uint32_t rows) {
+  std::string png = read_bytes(testing::source_dir() / "maps/corridor/mask.png");
+  for (int i = 0; i < 4; ++i) {
+    png[16 + i] = static_cast<char>(cols >> (24 - 8 * i));
+    png[20 + i] = static_cast<char>(rows >> (24 - 8 * i));
+  }
+  return png.substr(0, 200);
+}
+
+TEST(FuzzRegressions, PngDeclaringTooManyCellsIsRefusedBeforeDecoding) {
+  TempDir dir;
+  auto path = dir.write("huge.png", png_claiming(30000, 30000)).string();
+  std::string expected = path + ": 30000 x 30000 cells exceed the limit of " + std::to_string(kDefaultMaxCells) + " cells";
+  EXPECT_EQ(error_of([&] { read_height_raster(path, nullptr); }), expected);
+  EXPECT_EQ(error_of([&] { read_rgb_raster(path); }), expected);
+  EXPECT_EQ(error_of([&] { read_rgb_raster(path, 100); }),
+            path + ": 30000 x 30000 cells exceed the limit of 100 cells");
+}
+
+TEST(FuzzRegressions, PngFileThatIsNoPngIsRefused) {
+  TempDir dir;
+  // OpenCV chooses its decoder by content: a BMP (or TIFF, JPEG...) named .png used to be decoded.
+  std::string bmp = "BM";
+  bmp += std::string(52, '\0');
+  for (const char* content : {"", "\x89PNG", "not an image at all, but long enough to hold a header"}) {
+    auto path = dir.write("x.png", content).string();
+    EXPECT_EQ(error_of([&] { read_height_raster(path, nullptr); }), path + ": cannot decode image (corrupt or not a PNG)");
+  }
+  auto path = dir.write("x.png", bmp).string();
+  EXPECT_EQ(error_of([&] { read_rgb_raster(path); }), path + ": cannot decode image (corrupt or not a PNG)");
+}
+
+// Found by review: GDAL opened whatever driver matched the content, among them VRT, whose XML
+// names other files to read (any file on the machine) — only GeoTIFF is a raster format here.
+TEST(FuzzRegressions, GeoTiffReaderOpensOnlyGeoTiff) {
+  TempDir dir;
+  std::string vrt =
+      "<VRTDataset rasterXSize=\"4\" rasterYSize=\"4\"><VRTRasterBand dataType=\"Byte\" band=\"1\">"
+      "<SimpleSource><SourceFilename relativeToVRT=\"0\">" +
+      (testing::source_dir() / "maps/corridor/mask.png").string() +
+      "</SourceFilename><SourceBand>1</SourceBand></SimpleSource></VRTRasterBand></VRTDataset>";
+  auto path = dir.write("elevation.tif", vrt).string();
+  std::string msg = error_of([&] { read_height_raster(path, nullptr); });
+  EXPECT_EQ(msg.rfind(path + ": cannot read raster: ", 0), 0u) << msg;
+  msg = error_of([&] { read_rgb_raster(path); });
+  EXPECT_EQ(msg.rfind(path + ": cannot read raster: ", 0), 0u) << msg;
+}
+
+// Found by review: a geotransform of NaN or infinity passed the checks (NaN compares false) and
+// became the map's origin or cell size.
+TEST(FuzzRegressions, GeoTiffWithNonFiniteGeoreferencingIsRefused) {
+  TempDir dir;
+  GDALAllRegister();
+  GDALDriver* driver = GetGDALDriverManager()->GetDriverByName("GTiff");
+  ASSERT_NE(driver, nullptr);
+  const double nan = std::nan(""), inf = HUGE_VAL;
+  int k = 0;
+  for (auto gt : {std::array<double, 6>{nan, 1, 0, 10, 0, -1}, std::array<double, 6>{0, 1, 0, inf, 0, -1},
+                  std::array<double, 6>{0, inf, 0, 0, 0, -inf}, std::array<double, 6>{0, 1, 0, 0, 0, nan}}) {
+    std::string path = (dir.path / ("g" + std::to_string(k++) + ".tif")).string();
+    GDALDataset* ds = driver->Create(path.c_str(), 3, 2, 1, GDT_Byte, nullptr);
+    ASSERT_NE(ds, nullptr);
+    ds->SetGeoTransform(gt.data());
+    GDALClose(ds);
+    EXPECT_EQ(error_of([&] { read_height_raster(path, nullptr); }),
+              path + ": georeferencing holds a number that is not finite");
+  }
 }
 
 // ---- every kept input, through its harness's reader ---------------------------------------------
