@@ -97,11 +97,11 @@ std::string png_claiming(uint32_t cols, uint32_t rows) {
 TEST(FuzzRegressions, PngDeclaringTooManyCellsIsRefusedBeforeDecoding) {
   TempDir dir;
   auto path = dir.write("huge.png", png_claiming(30000, 30000)).string();
-  std::string expected = path + ": 30000 x 30000 cells exceed the limit of " + std::to_string(kDefaultMaxCells) + " cells";
+  std::string expected = path + ": 30000 x 30000 cells exceed the limit of " + std::to_string(kDefaultMaxCells) + " cells (see --max-cells)";
   EXPECT_EQ(error_of([&] { read_height_raster(path, nullptr); }), expected);
   EXPECT_EQ(error_of([&] { read_rgb_raster(path); }), expected);
   EXPECT_EQ(error_of([&] { read_rgb_raster(path, 100); }),
-            path + ": 30000 x 30000 cells exceed the limit of 100 cells");
+            path + ": 30000 x 30000 cells exceed the limit of 100 cells (see --max-cells)");
 }
 
 TEST(FuzzRegressions, PngFileThatIsNoPngIsRefused) {
