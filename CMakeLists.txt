@@ -11,6 +11,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(GS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GS_FUZZ "Build libFuzzer harnesses (needs clang)" OFF)
+option(GS_BENCH "Build the benchmarks (tests/bench; not run by ctest)" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -21,6 +22,11 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wno-unused-parameter)
 if(GS_SANITIZE OR GS_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(GS_SANITIZE)
+  # The sanitizer build runs in CI beside the plain one: -O1 (what the sanitizers are tuned for)
+  # and line tables only (enough for file:line in reports) build it much faster than -O2 -g.
+  add_compile_options(-O1 -g1)
 endif()
 if(GS_FUZZ)
   # Coverage feedback for libFuzzer in all our code; only the harnesses link libFuzzer's main
