@@ -51,3 +51,10 @@ add_test(NAME cli_determinism
          COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.py ${PROJECT_SOURCE_DIR} ${GS_BIN}
                  ${CMAKE_BINARY_DIR}/determinism)
 set_tests_properties(cli_determinism PROPERTIES LABELS "cli;determinism" TIMEOUT 600)
+
+# Changing a mission parameter reruns exactly its first user and the stages after it; touching
+# the mission file or changing a key no stage reads reruns nothing.
+add_test(NAME cli_incremental
+         COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/incremental_test.py ${PROJECT_SOURCE_DIR} ${GS_BIN}
+                 ${CMAKE_BINARY_DIR}/incremental)
+set_tests_properties(cli_incremental PROPERTIES LABELS "cli;incremental" TIMEOUT 600)
