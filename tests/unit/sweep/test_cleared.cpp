@@ -22,10 +22,6 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/core.hpp>
-#include <opencv2/imgproc.hpp>
-#include <cstdlib>
 
 #include "sweep/sweep.h"
 #include "sweep_test_util.h"
@@ -43,9 +39,9 @@ class Raster {
       x0_ = std::min(x0_, v.x()); y0_ = std::min(y0_, v.y());
       x1 = std::max(x1, v.x()); y1 = std::max(y1, v.y());
     }
-    // An origin off the polygons' round coordinates: a line along y = 1 ending at a vertex would
-    // otherwise lie on a cell boundary, and rounding may put it and the wall beside it in different
-    // rows, opening a gap a flood passes through.
+    // An origin off the polygons' round coordinates: a line along y = 1 that ends at a vertex
+    // would otherwise lie on a cell boundary, and rounding may put it and the wall beside it in
+    // different rows, opening a gap the flood passes through (comb seed 4, step 39).
     x0_ -= (2 + 0.3183) * res; y0_ -= (2 + 0.2718) * res;
     cols_ = static_cast<int>((x1 - x0_) / res) + 3;
     rows_ = static_cast<int>((y1 - y0_) / res) + 3;
@@ -71,8 +67,6 @@ class Raster {
     for (size_t i = 0; i < size(); ++i) inside_[i] = label[i] == best;
   }
 
-  int cols() const { return cols_; }
-  int rows() const { return rows_; }
   size_t size() const { return static_cast<size_t>(cols_) * rows_; }
   Point2 centre(size_t i) const {
     return Point2(x0_ + (static_cast<double>(i % cols_) + 0.5) * res_, y0_ + (static_cast<double>(i / cols_) + 0.5) * res_);
@@ -186,60 +180,6 @@ std::vector<double> check_cleared(const BridgedPolygon& p, const SweepPlan& plan
       for (size_t i = 0; i < n; ++i) leaked += now[i] && !contaminated[i] && !near_prev[i];
       EXPECT_EQ(leaked, 0u) << what << ": " << leaked << " cells recontaminated at step " << t << " (event "
                             << step.event << ")";
-      if (leaked && std::getenv("GS_DUMP")) {
-        cv::Mat img(raster.rows(), raster.cols(), CV_8UC3, cv::Scalar(0, 0, 0));
-        for (size_t i = 0; i < n; ++i) {
-          cv::Vec3b col(0, 0, 0);
-          if (inside[i]) col = cv::Vec3b(200, 200, 200);
-          if (contaminated[i]) col = cv::Vec3b(80, 80, 255);
-          if (now[i] && !contaminated[i] && !near_prev[i]) col = cv::Vec3b(0, 255, 255);
-          if (near_prev[i]) col = cv::Vec3b(0, 160, 0);
-          if (blocked[i]) col = cv::Vec3b(255, 0, 0);
-          img.at<cv::Vec3b>(raster.rows() - 1 - static_cast<int>(i / raster.cols()), static_cast<int>(i % raster.cols())) = col;
-        }
-        for (size_t e = 0; e < edges; ++e) {
-          std::vector<char> cells(n, 0);
-          raster.mark(Polyline{p.vertices[e], p.vertices[(e + 1) % edges]}, cells);
-          for (size_t i = 0; i < n; ++i)
-            if (cells[i]) img.at<cv::Vec3b>(raster.rows() - 1 - static_cast<int>(i / raster.cols()), static_cast<int>(i % raster.cols())) = reached[e] ? cv::Vec3b(0, 100, 0) : cv::Vec3b(255, 0, 255);
-        }
-        for (size_t e = 0; e < edges; ++e)
-          if (!reached[e])
-            for (size_t i : along[e])
-              if (!near[i] && open[i] && !contaminated[i] && !near_prev[i]) {
-                img.at<cv::Vec3b>(raster.rows() - 1 - static_cast<int>(i / raster.cols()), static_cast<int>(i % raster.cols())) = cv::Vec3b(255, 255, 255);
-                std::printf("seed from edge %zu (%.2f,%.2f)-(%.2f,%.2f)\n", e, p.vertices[e].x(), p.vertices[e].y(), p.vertices[(e + 1) % edges].x(), p.vertices[(e + 1) % edges].y());
-              }
-        cv::imwrite(std::string("/tmp/leak_") + std::to_string(t) + ".png", img);
-        {
-          int r0 = raster.rows(), r1 = 0, c0 = raster.cols(), c1 = 0;
-          for (size_t i = 0; i < n; ++i)
-            if (now[i] && !contaminated[i] && !near_prev[i]) {
-              int r = raster.rows() - 1 - static_cast<int>(i / raster.cols()), c = static_cast<int>(i % raster.cols());
-              r0 = std::min(r0, r); r1 = std::max(r1, r); c0 = std::min(c0, c); c1 = std::max(c1, c);
-            }
-          int pad = 10;
-          if (const char* at = std::getenv("GS_DUMP_AT")) {
-            double wx, wy, hw;
-            std::sscanf(at, "%lf,%lf,%lf", &wx, &wy, &hw);
-            const Point2 o = raster.centre(0);
-            c0 = static_cast<int>((wx - hw - o.x()) / res); c1 = static_cast<int>((wx + hw - o.x()) / res);
-            r1 = raster.rows() - 1 - static_cast<int>((wy - hw - o.y()) / res); r0 = raster.rows() - 1 - static_cast<int>((wy + hw - o.y()) / res);
-            pad = 0;
-          }
-          r0 = std::max(0, r0 - pad); c0 = std::max(0, c0 - pad);
-          r1 = std::min(raster.rows() - 1, r1 + pad); c1 = std::min(raster.cols() - 1, c1 + pad);
-          cv::Mat crop = img(cv::Rect(c0, r0, c1 - c0 + 1, r1 - r0 + 1)).clone(), big;
-          int k = std::max(1, 700 / std::max(crop.cols, crop.rows));
-          cv::resize(crop, big, cv::Size(), k, k, cv::INTER_NEAREST);
-          cv::imwrite(std::string("/tmp/leakc_") + std::to_string(t) + ".png", big);
-        }
-        std::printf("step %zu event %d lines %zu\n", t, step.event, step.lines.size());
-        for (size_t e = 0; e < edges; ++e) std::printf(" e%zu %s (%.2f,%.2f)\n", e, reached[e] ? "R" : "-", p.vertices[e].x(), p.vertices[e].y());
-        for (const auto& l : step.lines) { std::printf(" line%s:", l.guard ? " guard" : ""); for (auto& q : l.points) std::printf(" (%.2f,%.2f)", q.x(), q.y()); std::printf("\n"); }
-        const SweepStep& prev = plan.steps[t - 1];
-        for (const auto& l : prev.lines) { std::printf(" prev%s:", l.guard ? " guard" : ""); for (auto& q : l.points) std::printf(" (%.2f,%.2f)", q.x(), q.y()); std::printf("\n"); }
-      }
       if (leaked) return cleared;
     }
     contaminated = std::move(now);
@@ -251,9 +191,7 @@ std::vector<double> check_cleared(const BridgedPolygon& p, const SweepPlan& plan
   return cleared;
 }
 
-// Known gap (docs/sweep.md): recontamination is still found on comb seed 4, town and Freiburg;
-// run with --gtest_also_run_disabled_tests.
-TEST(Cleared, DISABLED_FamiliesOnlyGrowAndEndComplete) {
+TEST(Cleared, FamiliesOnlyGrowAndEndComplete) {
   int plans = 0;
   for (const char* f : {"random", "orthogonal", "comb", "spiral", "star"}) {
     for (int seed = 1; seed <= 4; ++seed) {
@@ -276,7 +214,7 @@ TEST(Cleared, DISABLED_FamiliesOnlyGrowAndEndComplete) {
 
 class MapCleared : public ::testing::TestWithParam<const char*> {};
 
-TEST_P(MapCleared, DISABLED_OnlyGrowsAndEndsComplete) {
+TEST_P(MapCleared, OnlyGrowsAndEndsComplete) {
   const test::MapPlan* m = test::map_plan(GetParam());
   if (!m) GTEST_SKIP() << "no Freiburg data beside the checkout";
   auto cleared = check_cleared(m->map.polygon, m->plan, m->map.delta / 8, GetParam());
@@ -285,7 +223,16 @@ TEST_P(MapCleared, DISABLED_OnlyGrowsAndEndsComplete) {
                 cleared[3 * cleared.size() / 4]);
 }
 
-INSTANTIATE_TEST_SUITE_P(Maps, MapCleared, ::testing::Values("corridor", "town", "freiburg"));
+INSTANTIATE_TEST_SUITE_P(Maps, MapCleared, ::testing::Values("corridor", "corridor-grooves", "town"));
+
+// Known gap (docs/sweep.md, Known gaps): on Freiburg the check reports recontamination at step 102
+// (split 47), where a line passes from one side of a small bridged hole to the other within one
+// step; run with --gtest_also_run_disabled_tests.
+TEST(MapClearedFreiburg, DISABLED_OnlyGrowsAndEndsComplete) {
+  const test::MapPlan* m = test::map_plan("freiburg");
+  if (!m) GTEST_SKIP() << "no Freiburg data beside the checkout";
+  check_cleared(m->map.polygon, m->plan, m->map.delta / 8, "freiburg");
+}
 
 }  // namespace
 }  // namespace gs::sweep
