@@ -7,6 +7,7 @@
 #include <iterator>
 #include <limits>
 #include <queue>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -69,6 +70,7 @@ void traverse(double ax, double ay, double bx, double by, double arc0, double le
 CoverOptions with_mission(CoverOptions options, const Mission& mission, double resolution) {
   options.line.margin = mission.cover_margin;
   options.line.band = mission.cover_band;
+  options.swept_ends = 2 * mission.delta();
   // Douglas–Peucker moves the boundary by at most epsilon cells: one cell more covers the rest.
   options.extension = (mission.epsilon + 1) * resolution;
   return options;
@@ -207,28 +209,110 @@ std::vector<LineCell> band_cells(const std::vector<LineCell>& cells, const Terra
   return out;
 }
 
+namespace {
+
+// Distances through E (8-neighbour steps, metres) from one cell, up to `limit`, in the box
+// around it that the limit allows.
+struct DistanceField {
+  int c0 = 0, r0 = 0, w = 0, h = 0;
+  std::vector<double> d;
+  double at(const Cell& c) const {
+    const int x = c.col - c0, y = c.row - r0;
+    if (x < 0 || y < 0 || x >= w || y >= h) return std::numeric_limits<double>::infinity();
+    return d[static_cast<size_t>(y) * w + x];
+  }
+};
+
+DistanceField distances_through_e(const Terrain25D& terrain, const Cell& from, double limit) {
+  const Grid<uint8_t>& e = terrain.reachable;
+  const double res = terrain.geo.resolution;
+  const int reach = static_cast<int>(std::ceil(limit / res)) + 1;
+  DistanceField f;
+  f.c0 = std::max(0, from.col - reach), f.r0 = std::max(0, from.row - reach);
+  const int c1 = std::min(e.cols - 1, from.col + reach), r1 = std::min(e.rows - 1, from.row + reach);
+  f.w = std::max(0, c1 - f.c0 + 1), f.h = std::max(0, r1 - f.r0 + 1);
+  f.d.assign(static_cast<size_t>(f.w) * f.h, std::numeric_limits<double>::infinity());
+  if (!e.inside(from) || !e[from]) return f;
+  using Item = std::pair<double, size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  const size_t start = static_cast<size_t>(from.row - f.r0) * f.w + (from.col - f.c0);
+  f.d[start] = 0;
+  queue.push({0.0, start});
+  while (!queue.empty()) {
+    const auto [d, k] = queue.top();
+    queue.pop();
+    if (d > f.d[k]) continue;
+    const int c = static_cast<int>(k % f.w) + f.c0, r = static_cast<int>(k / f.w) + f.r0;
+    for (int dr = -1; dr <= 1; ++dr)
+      for (int dc = -1; dc <= 1; ++dc) {
+        const int nc = c + dc, nr = r + dr;
+        if ((!dc && !dr) || nc < f.c0 || nc > c1 || nr < f.r0 || nr > r1 || !e.at(nc, nr)) continue;
+        const double nd = d + res * ((dc && dr) ? std::sqrt(2.0) : 1.0);
+        const size_t nk = static_cast<size_t>(nr - f.r0) * f.w + (nc - f.c0);
+        if (nd > limit + 1e-9 || nd >= f.d[nk]) continue;
+        f.d[nk] = nd;
+        queue.push({nd, nk});
+      }
+  }
+  return f;
+}
+
+}  // namespace
+
+std::vector<Cell> swept_by_ends(const std::vector<LineCell>& cells, const std::vector<Cell>& previous,
+                                const Terrain25D& terrain, double limit) {
+  std::vector<Cell> out;
+  if (cells.empty() || previous.empty() || !(limit > 0)) return out;
+  const double slack = 2 * terrain.geo.resolution;
+  std::set<std::pair<int, int>> listed;
+  for (const LineCell& lc : cells) listed.insert({lc.cell.col, lc.cell.row});
+  for (const Cell& end : {cells.front().cell, cells.back().cell}) {
+    Cell nearest = previous.front();
+    long best = std::numeric_limits<long>::max();
+    for (const Cell& p : previous) {
+      const long dc = p.col - end.col, dr = p.row - end.row, d2 = dc * dc + dr * dr;
+      if (d2 < best) best = d2, nearest = p;
+    }
+    if (best == 0) continue;  // the end has not moved off the previous lines
+    const DistanceField from_end = distances_through_e(terrain, end, limit + slack);
+    const double apart = from_end.at(nearest);
+    if (!(apart <= limit)) continue;
+    const DistanceField from_old = distances_through_e(terrain, nearest, apart + slack);
+    for (int y = 0; y < from_old.h; ++y)
+      for (int x = 0; x < from_old.w; ++x) {
+        const Cell c{x + from_old.c0, y + from_old.r0};
+        if (from_old.d[static_cast<size_t>(y) * from_old.w + x] + from_end.at(c) <= apart + slack + 1e-9 &&
+            listed.insert({c.col, c.row}).second)
+          out.push_back(c);
+      }
+  }
+  return out;
+}
+
 std::vector<Cell> cover_line(const visibility::DetectionSets& sets, const std::vector<LineCell>& cells,
-                             const LineCoverParameters& parameters) {
+                             const LineCoverParameters& parameters, const std::vector<Cell>& also) {
   const Terrain25D& terrain = sets.terrain();
   const double range = sets.sensor().sensor_range;
-  // What must be seen, in order along the line: its free cells, then the band beside it.
-  std::vector<LineCell> needs;
-  for (const LineCell& lc : cells)
-    if (traversable(terrain.terrain[lc.cell])) needs.push_back(lc);
-  std::vector<LineCell> band = band_cells(cells, terrain, parameters.band);
-  std::vector<LineCell> merged;
-  merged.reserve(needs.size() + band.size());
-  std::merge(needs.begin(), needs.end(), band.begin(), band.end(), std::back_inserter(merged),
-             [](const LineCell& a, const LineCell& b) { return a.arc < b.arc; });
-  needs.swap(merged);
-  const size_t m = needs.size();
-  std::vector<uint8_t> covered(m, 0);
   const double reach = std::max(0.0, range - parameters.margin) / terrain.geo.resolution;
   const double reach2 = reach * reach + 1e-9;
   auto sees = [&](const visibility::DetectionSet& d, const Cell& from, const Cell& c) {
     const double dc = c.col - from.col, dr = c.row - from.row;
     return dc * dc + dr * dr <= reach2 && d.contains(c);
   };
+  // The cells beside the line need to be seen once, not to hold a barrier while the UAVs move:
+  // the whole sensor range counts for them, not range − margin.
+  const double full2 = std::pow(range / terrain.geo.resolution, 2) + 1e-9;
+  auto sees_once = [&](const visibility::DetectionSet& d, const Cell& from, const Cell& c) {
+    const double dc = c.col - from.col, dr = c.row - from.row;
+    return dc * dc + dr * dr <= full2 && d.contains(c);
+  };
+
+  // 1. The line's free cells, walked in order along it.
+  std::vector<LineCell> needs;
+  for (const LineCell& lc : cells)
+    if (traversable(terrain.terrain[lc.cell])) needs.push_back(lc);
+  const size_t m = needs.size();
+  std::vector<uint8_t> covered(m, 0);
   auto next_start = [&](size_t k) {
     while (k < m && covered[k]) ++k;
     return k;
@@ -236,11 +320,11 @@ std::vector<Cell> cover_line(const visibility::DetectionSets& sets, const std::v
   std::vector<Cell> poses;
   size_t s = next_start(0);
   while (s < m) {
-    // Candidates: the line cells from a band's width before cell s to s_range after it, then s
-    // itself (seen from straight above, whatever hides it from the line).
+    // Candidates: the line cells from s to s_range after it, then s itself (seen from straight
+    // above, whatever hides it from the line).
     std::vector<Cell> candidates;
     for (const LineCell& lc : cells)
-      if (lc.arc >= needs[s].arc - parameters.band && lc.arc <= needs[s].arc + range) candidates.push_back(lc.cell);
+      if (lc.arc >= needs[s].arc && lc.arc <= needs[s].arc + range) candidates.push_back(lc.cell);
     candidates.push_back(needs[s].cell);
     size_t best_end = s;
     Cell best{};
@@ -262,11 +346,58 @@ std::vector<Cell> cover_line(const visibility::DetectionSets& sets, const std::v
       if (!covered[k] && sees(d, best, needs[k].cell)) covered[k] = 1;
     s = next_start(best_end);
   }
+
+  // 2. The cells beside the line (the band, `also`) that those poses leave unseen: greedy set
+  // cover. Candidates are the line's cells and the unseen cells themselves; each round takes the
+  // one that sees most of what is left (ties: the first in that order).
+  std::vector<Cell> beside;
+  {
+    std::set<std::pair<int, int>> listed;
+    for (const LineCell& lc : cells) listed.insert({lc.cell.col, lc.cell.row});
+    for (const LineCell& lc : band_cells(cells, terrain, parameters.band))
+      if (listed.insert({lc.cell.col, lc.cell.row}).second) beside.push_back(lc.cell);
+    for (const Cell& c : also)
+      if (listed.insert({c.col, c.row}).second) beside.push_back(c);
+  }
+  std::vector<Cell> unseen;
+  for (const Cell& c : beside) {
+    if (!traversable(terrain.terrain[c])) continue;
+    bool seen = false;
+    for (const Cell& p : poses) seen = seen || sees_once(sets.at(p), p, c);
+    if (!seen) unseen.push_back(c);
+  }
+  if (unseen.empty()) return poses;
+  std::vector<Cell> candidates;
+  std::set<std::pair<int, int>> listed;
+  for (const LineCell& lc : cells)
+    if (listed.insert({lc.cell.col, lc.cell.row}).second) candidates.push_back(lc.cell);
+  for (const Cell& c : unseen)
+    if (listed.insert({c.col, c.row}).second) candidates.push_back(c);
+  while (!unseen.empty()) {
+    size_t best_count = 0, best = 0;
+    for (size_t k = 0; k < candidates.size(); ++k) {
+      const Cell& c = candidates[k];
+      const visibility::DetectionSet& d = sets.at(c);
+      size_t count = 0;
+      for (const Cell& u : unseen) count += sees_once(d, c, u) ? 1 : 0;
+      if (count > best_count) {
+        best_count = count;
+        best = k;
+      }
+    }
+    if (best_count == 0)  // an unseen cell is its own candidate and sees itself
+      throw Error("cover: no candidate pose sees cell (" + std::to_string(unseen[0].col) + ", " +
+                  std::to_string(unseen[0].row) + ")");
+    const Cell chosen = candidates[best];
+    const visibility::DetectionSet& d = sets.at(chosen);
+    if (std::find(poses.begin(), poses.end(), chosen) == poses.end()) poses.push_back(chosen);
+    std::erase_if(unseen, [&](const Cell& u) { return sees_once(d, chosen, u); });
+  }
   return poses;
 }
 
 std::vector<Cell> cover_line(const visibility::DetectionSets& sets, const std::vector<LineCell>& cells) {
-  return cover_line(sets, cells, LineCoverParameters{});
+  return cover_line(sets, cells, LineCoverParameters{}, {});
 }
 
 PoseSet cover_sweep(const visibility::DetectionSets& sets, const SweepPlan& sweep,
@@ -289,13 +420,25 @@ PoseSet cover_sweep(const visibility::DetectionSets& sets, const SweepPlan& swee
         // the step has nothing else (L(1), the root: the team gathers there).
         const bool all_zero = std::all_of(step.lines.begin(), step.lines.end(),
                                           [](const SweepLine& l) { return zero_length(l.points); });
+        // Every line cell of the step before, for what the line ends passed over since.
+        std::vector<Cell> previous;
+        if (options.swept_ends > 0 && t > 0)
+          for (size_t l = 0; l < sweep.steps[t - 1].lines.size(); ++l) {
+            const Polyline& line = sweep.steps[t - 1].lines[l].points;
+            auto cells = extend_into_free_space(
+                rasterize_line(line, terrain.geo, terrain.height.cols, terrain.height.rows,
+                               "sweep step " + std::to_string(t - 1) + ", line " + std::to_string(l)),
+                line, terrain, options.extension);
+            for (const LineCell& lc : cells) previous.push_back(lc.cell);
+          }
         for (size_t l = 0; l < step.lines.size(); ++l) {
           auto cells = rasterize_line(step.lines[l].points, terrain.geo, terrain.height.cols,
                                       terrain.height.rows,
                                       "sweep step " + std::to_string(t) + ", line " + std::to_string(l));
           if (!all_zero && zero_length(step.lines[l].points)) continue;
           cells = extend_into_free_space(cells, step.lines[l].points, terrain, options.extension);
-          for (const Cell& c : cover_line(sets, cells, options.line)) {
+          const std::vector<Cell> swept = swept_by_ends(cells, previous, terrain, options.swept_ends);
+          for (const Cell& c : cover_line(sets, cells, options.line, swept)) {
             if (std::find(chosen.begin(), chosen.end(), c) != chosen.end()) continue;
             chosen.push_back(c);
             Point2 centre = terrain.geo.cell_centre(c);

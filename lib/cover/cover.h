@@ -12,18 +12,22 @@
 // length along the polyline at which the line enters it (0 for the first). Every vertex must lie
 // inside the raster, otherwise gs::Error names the step, line, vertex and raster extent.
 //
-// Greedy cover of one line. What must be seen ("needs"): the line's free cells (traversable: free
-// or vegetation) and the band beside it (LineCoverParameters::band), all ordered by the arc
-// length of the line cell they belong to. "c sees x": x ∈ D(c) and x within s_range − margin of
-// c. s = the first need not yet seen. Candidates: the line cells whose arc length lies from
-// band before cell s's to s_range after it, whatever their class (a UAV may hover above a wall),
-// then the cell of s itself. A candidate's run is the longest stretch of needs from s on that
-// are each already seen by a pose placed earlier on this line or seen by it; the longest run wins
-// (ties: the earliest candidate). Its pose is placed; s moves to the next need it and the earlier
-// poses leave unseen; repeat until none is left. Cell s sees itself, so every pose advances s:
-// the walk never stalls and nothing is left out — a cell nothing else sees (the bottom of a
-// groove) gets a UAV straight above it. That is where 2.5D costs UAVs: a band in a groove that
-// the line's own poses cannot look into needs poses of its own.
+// Greedy cover of one line, in two parts. (1) The line: what must be seen are its free cells
+// (traversable: free or vegetation), in order along it. "c sees x": x ∈ D(c) and x within
+// s_range − margin of c. s = the first need not yet seen. Candidates: the line cells whose arc
+// length lies from cell s's to s_range after it, whatever their class (a UAV may hover above a
+// wall), then the cell of s itself. A candidate's run is the longest stretch of needs from s on
+// that are each already seen by a pose placed earlier on this line or seen by it; the longest run
+// wins (ties: the earliest candidate). Its pose is placed; s moves to the next need it and the
+// earlier poses leave unseen; repeat until none is left. Cell s sees itself, so every pose
+// advances s: the walk never stalls and nothing is left out — a cell nothing else sees (the bottom
+// of a groove) gets a UAV straight above it. (2) The cells beside the line — the band
+// (LineCoverParameters::band) and what the line's ends passed over since the previous step
+// (swept_by_ends) — that part 1 leaves unseen, by greedy set cover: each round places the
+// candidate (a line cell, or one of those cells itself) that sees most of what is left. They need
+// to be seen once, not to hold a barrier, so the whole s_range counts for them. That is where
+// 2.5D costs UAVs: a wall foot or a groove the line's own poses cannot look into needs poses of
+// its own.
 //
 // Zero-length lines. A line whose vertices all coincide (a half that has shrunk into a corner
 // between two reached edges, or a line about to grow from a boundary point) has an empty gap
@@ -54,7 +58,9 @@ struct LineCoverParameters {
   // Half-width of the band beside the line that must be seen too (metres; cells of E within that
   // distance of the line, measured through E). The lines move by at most δ per step, so with
   // band = δ / 2 every point the line passes over between two steps is seen at one of them —
-  // including what the line's own cells leave out: pockets at the foot of a wall, grooves.
+  // including what the line's own cells leave out: pockets at the foot of a wall, grooves. Off
+  // in the pipeline by default: on Freiburg it takes 78 UAVs instead of 26, since every cell
+  // beside a line that the line cannot see needs a pose of its own.
   double band = 0;
 };
 
@@ -62,9 +68,13 @@ struct CoverOptions {
   int threads = 0;  // 0 = hardware concurrency
   LineCoverParameters line;
   double extension = 0;  // metres a line is continued into E beyond its ends (extend_into_free_space)
+  // Also see what each line end passed over since the previous step (swept_by_ends), searched up
+  // to this many metres from the end (0: off).
+  double swept_ends = 0;
 };
 
 // The options the pipeline uses: margin = mission.cover_margin, band = mission.cover_band,
+// swept_ends = 2δ (mission.delta()),
 // extension = (epsilon + 1) cells (Douglas–Peucker moves the boundary by at most epsilon cells;
 // a longer extension, s_range, broke town's guarantee: it ran lines along walls and past bridge
 // ends and changed the assignment for the worse).
@@ -90,9 +100,21 @@ std::vector<LineCell> extend_into_free_space(const std::vector<LineCell>& cells,
 // with the arc length of the line cell it is nearest to; sorted by that arc length.
 std::vector<LineCell> band_cells(const std::vector<LineCell>& cells, const Terrain25D& terrain, double width);
 
+// What the ends of a line passed over since the previous step. Between two steps a line's end
+// slides along a wall by up to δ, and the strip of wall foot it passes is where no footprint
+// centred on the line reaches: a pocket never seen there stays contaminated on the cleared side
+// and floods it as soon as the UAVs move on (Freiburg, the foot of every slanted wall). For each
+// end e1 of `cells`, e0 = the nearest cell of `previous` (every line cell of the step before); the
+// cells x of E with d(x, e0) + d(x, e1) <= d(e0, e1) + 2 cells, distances through E (8-neighbour
+// steps) — the thin lens between the two positions of the end, wall foot included. Nothing when
+// e1 lies on the previous lines or e0 is more than `limit` metres away through E.
+std::vector<Cell> swept_by_ends(const std::vector<LineCell>& cells, const std::vector<Cell>& previous,
+                                const Terrain25D& terrain, double limit);
+
 // The greedy cover of one rasterised line: the chosen UAV cells in the order they were placed.
+// `also` are further cells that must be seen (swept_by_ends), covered like the band.
 std::vector<Cell> cover_line(const visibility::DetectionSets& sets, const std::vector<LineCell>& cells,
-                             const LineCoverParameters& parameters);
+                             const LineCoverParameters& parameters, const std::vector<Cell>& also = {});
 std::vector<Cell> cover_line(const visibility::DetectionSets& sets, const std::vector<LineCell>& cells);
 
 // Poses covering every line of every step of `sweep`, with with_mission(options, mission).

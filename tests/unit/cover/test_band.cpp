@@ -1,6 +1,8 @@
-// The band beside a line (cover_band) and lines continued into E beyond their ends.
+// The band beside a line (cover_band), what line ends pass over between steps (swept_by_ends),
+// and lines continued into E beyond their ends.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "cover/cover.h"
@@ -58,7 +60,7 @@ TEST(Band, CoverSeesTheWholeBand) {
   const auto poses = gs::cover::cover_line(sets, cells, with_band);
   const auto plain = gs::cover::cover_line(sets, cells, gs::cover::LineCoverParameters{0.25, 0});
   EXPECT_GT(poses.size(), plain.size()) << "a band of 1 m needs more poses than the line alone";
-  const double reach = (2.0 - 0.25) / 0.25;
+  const double reach = 2.0 / 0.25;  // cells beside the line are seen once: the whole range counts
   auto seen = [&](const Cell& c) {
     for (const Cell& p : poses) {
       const double dc = c.col - p.col, dr = c.row - p.row;
@@ -68,6 +70,69 @@ TEST(Band, CoverSeesTheWholeBand) {
   };
   for (const auto& b : gs::cover::band_cells(cells, t, 1.0)) EXPECT_TRUE(seen(b.cell)) << b.cell.col << "," << b.cell.row;
   for (const auto& c : cells) EXPECT_TRUE(seen(c.cell));
+}
+
+// A line along row `row` from column 20 to the wall (E ends at column 59).
+std::vector<gs::cover::LineCell> line_to_wall(const gs::Terrain25D& t, int row) {
+  const double y = t.geo.cell_centre(0, row).y();
+  return gs::cover::rasterize_line({Point2(t.geo.cell_centre(20, row).x(), y), Point2(t.geo.cell_centre(59, row).x(), y)},
+                                   t.geo, 80, 80);
+}
+
+gs::Terrain25D field_with_wall() {
+  auto t = open_field();
+  gs::testing::paint_block(t, 60, 0, 79, 79, 5.0f, Terrain::wall);
+  for (int r = 0; r < 80; ++r)
+    for (int c = 60; c < 80; ++c) t.reachable.at(c, r) = 0;
+  return t;
+}
+
+std::vector<Cell> cells_of(const std::vector<gs::cover::LineCell>& line) {
+  std::vector<Cell> out;
+  for (const auto& lc : line) out.push_back(lc.cell);
+  return out;
+}
+
+TEST(SweptByEnds, TheStripEachEndPassedAndNothingElse) {
+  const auto t = field_with_wall();
+  const auto before = line_to_wall(t, 40), after = line_to_wall(t, 44);  // moved by 1 m
+  const auto swept = gs::cover::swept_by_ends(after, cells_of(before), t, 2.0);
+  auto has = [&](int c, int r) {
+    return std::find(swept.begin(), swept.end(), Cell{c, r}) != swept.end();
+  };
+  for (int r = 41; r <= 43; ++r) {
+    EXPECT_TRUE(has(59, r)) << "the foot of the wall between the two ends, row " << r;
+    EXPECT_TRUE(has(20, r)) << "the strip behind the left end, row " << r;
+  }
+  for (const Cell& c : swept) {
+    EXPECT_TRUE(t.reachable[c]) << "only cells of E";
+    EXPECT_TRUE((c.col <= 23 || c.col >= 56) && c.row >= 39 && c.row <= 45)
+        << c.col << "," << c.row << ": a thin lens at each end, not the strip along the whole line";
+    for (const auto& lc : after) EXPECT_FALSE(lc.cell == c) << "not the line's own cells";
+  }
+  EXPECT_TRUE(gs::cover::swept_by_ends(after, cells_of(after), t, 2.0).empty()) << "a line that did not move";
+  EXPECT_TRUE(gs::cover::swept_by_ends(after, cells_of(before), t, 0.5).empty()) << "ends beyond the limit";
+}
+
+TEST(SweptByEnds, CoverSeesWhatTheEndsPassed) {
+  const auto t = field_with_wall();
+  gs::visibility::DetectionSets sets(t, sensing());
+  const auto before = line_to_wall(t, 36), after = line_to_wall(t, 44);  // moved by 2 m
+  const auto swept = gs::cover::swept_by_ends(after, cells_of(before), t, 4.0);
+  ASSERT_FALSE(swept.empty());
+  const auto poses = gs::cover::cover_line(sets, after, gs::cover::LineCoverParameters{0.25, 0}, swept);
+  const auto plain = gs::cover::cover_line(sets, after, gs::cover::LineCoverParameters{0.25, 0});
+  EXPECT_GE(poses.size(), plain.size());
+  for (size_t k = 0; k < plain.size(); ++k) EXPECT_EQ(poses[k], plain[k]) << "the line's own poses come first, unchanged";
+  const double reach = 2.0 / 0.25;
+  for (const Cell& c : swept) {
+    bool seen = false;
+    for (const Cell& p : poses) {
+      const double dc = c.col - p.col, dr = c.row - p.row;
+      seen = seen || (dc * dc + dr * dr <= reach * reach + 1e-9 && sets.at(p).contains(c));
+    }
+    EXPECT_TRUE(seen) << c.col << "," << c.row;
+  }
 }
 
 TEST(Extension, ContinuesIntoEUntilItsEdgeAndNoFurther) {
