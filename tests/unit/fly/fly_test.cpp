@@ -149,6 +149,34 @@ TEST(Fly, ExecutionIsSynchronised) {
   EXPECT_LT(r.summary.min_separation, 2.3);
 }
 
+// Make before break (Plan's `phase`): a UAV of phase 1 leaves its waypoint only once every UAV
+// of phase 0 of that step has arrived at its own.
+TEST(Fly, PhasesReleaseOnArrival) {
+  const auto terrain = gs::testing::flat_terrain(100, 100, 0.5);
+  const std::vector<std::vector<Point3>> w{
+      {{5, 5, 6}, {15, 5, 6}, {15, 5, 6}},    // the one that moves away: phase 1 in step 1
+      {{30, 20, 6}, {5, 5, 6}, {5, 5, 6}},    // its replacement, a long flight
+  };
+  auto plan = gs::testing::plan_from_waypoints(w, terrain, mission());
+  const FlyOptions opt;
+  const auto free_run = fly_plan(plan, terrain, mission(), opt);
+  plan.uavs[0].phase = {0, 1, 0};
+  plan.uavs[1].phase = {0, 0, 0};
+  const auto r = fly_plan(plan, terrain, mission(), opt);
+  EXPECT_LT(free_run.arrival[0][1], free_run.arrival[1][1]) << "without phases it leaves at once";
+  const double replaced = r.arrival[1][1];
+  EXPECT_GT(r.arrival[0][1], replaced) << "with phases it arrives after its replacement";
+  size_t held = 0;
+  for (const auto& s : r.samples)
+    if (s.uav == 0 && s.t >= r.step_start[1] && s.t < replaced) {
+      EXPECT_LE(dist(s.position, w[0][0]), opt.position_tolerance + 0.05) << "t = " << s.t;
+      ++held;
+    }
+  EXPECT_GT(held, 100u) << "it waited for the replacement's whole flight";
+  EXPECT_NEAR(r.arrival[0][1] - replaced, free_run.arrival[0][1] - free_run.step_start[1], 0.5)
+      << "then flew its usual leg";
+}
+
 TEST(Fly, IsDeterministic) {
   const auto terrain = gs::testing::flat_terrain(60, 60, 0.5);
   const auto plan = gs::testing::plan_from_waypoints(
