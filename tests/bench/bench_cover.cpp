@@ -92,7 +92,8 @@ int main() {
     auto t0 = std::chrono::steady_clock::now();
     double c0 = cpu_seconds();
     visibility::DetectionSets sets(t, mission);  // fresh: every run computes its own sets
-    PoseSet poses = cover::cover_sweep(sets, plan, {threads});
+    // The pipeline's options: margin, line extension, what the line ends pass over.
+    PoseSet poses = cover::cover_sweep(sets, plan, cover::with_mission({threads}, mission, t.geo.resolution));
     double dt = seconds_since(t0), cpu = cpu_seconds() - c0;
     size_t total = 0;
     for (const auto& s : poses.steps) total += s.poses.size();
