@@ -127,6 +127,18 @@ bool Geodesic::passes_through_ok(int k, const Point2& a, const Point2& b) const 
   return false;
 }
 
+// The edge of `corner` that the segment from the corner towards t runs along (t on that edge's
+// ray from the corner), or -1.
+int Geodesic::edge_along(int corner, const Point2& t) const {
+  const Point2& c = vertex(corner);
+  for (int e : {corner, wrap(corner - 1)}) {
+    const Point2& other = e == corner ? vertex(corner + 1) : vertex(corner - 1);
+    if (orientation(c, other, t) == 0 && (other.x() - c.x()) * (t.x() - c.x()) + (other.y() - c.y()) * (t.y() - c.y()) > 0)
+      return e;
+  }
+  return -1;
+}
+
 bool Geodesic::visible(const Site& a, const Site& b) const {
   // Equal coordinates: the same owner, or a free point (a moving line's pivot) lying there. Two
   // owners at one position are the two sides of a bridge, which a path must not cross.
@@ -134,6 +146,13 @@ bool Geodesic::visible(const Site& a, const Site& b) const {
     return (a.corner == b.corner && a.edge == b.edge) || (a.corner < 0 && a.edge < 0) ||
            (b.corner < 0 && b.edge < 0);
   if (!side_ok(a, b) || !side_ok(b, a)) return false;
+  // Two corners joined along the boundary: along one edge, seen from its own side. Along a bridge
+  // the two ends may each lie on one of its two faces (the wedges' edges coincide); such a segment
+  // changes face, i.e. crosses the bridge.
+  if (a.corner >= 0 && b.corner >= 0) {
+    const int ea = edge_along(a.corner, b.p), eb = edge_along(b.corner, a.p);
+    if (ea >= 0 && eb >= 0 && ea != eb && twin_edge_[ea] == eb) return false;
+  }
   const double xmin = std::min(a.p.x(), b.p.x()), xmax = std::max(a.p.x(), b.p.x());
   const double ymin = std::min(a.p.y(), b.p.y()), ymax = std::max(a.p.y(), b.p.y());
   const int n = size();

@@ -78,6 +78,7 @@ class Geodesic {
   bool in_wedge(int k, const Point2& t) const;
   bool side_ok(const Site& s, const Site& other) const;
   bool passes_through_ok(int k, const Point2& a, const Point2& b) const;
+  int edge_along(int corner, const Point2& t) const;
   void build_reflex_graph();
   void build_edge_fields();
   Polyline chain_from(int a, int r) const;  // edge a ... reflex corner r, starting at the foot

@@ -225,9 +225,9 @@ TEST_P(MapCleared, OnlyGrowsAndEndsComplete) {
 
 INSTANTIATE_TEST_SUITE_P(Maps, MapCleared, ::testing::Values("corridor", "corridor-grooves", "town"));
 
-// Known gap (docs/sweep.md, Known gaps): on Freiburg the check reports recontamination at step 102
-// (split 47), where a line passes from one side of a small bridged hole to the other within one
-// step; run with --gtest_also_run_disabled_tests.
+// Known gap (docs/sweep.md, Known gaps): on Freiburg the check reports 14 cells recontaminated at
+// step 230 (split 112), where a line's end moves onto the corner at which a small hole is bridged
+// and the line turns back by a cell into cleared ground; run with --gtest_also_run_disabled_tests.
 TEST(MapClearedFreiburg, DISABLED_OnlyGrowsAndEndsComplete) {
   const test::MapPlan* m = test::map_plan("freiburg");
   if (!m) GTEST_SKIP() << "no Freiburg data beside the checkout";
