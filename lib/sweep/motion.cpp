@@ -87,6 +87,13 @@ double polyline_length(const Polyline& l) {
   return s;
 }
 
+namespace {
+double snap_to_corner(double t) {
+  constexpr double kCornerTolerance = 1e-5;  // of the edge's length
+  return t < kCornerTolerance ? 0.0 : t > 1 - kCornerTolerance ? 1.0 : t;
+}
+}  // namespace
+
 std::vector<SweepStep> sweep_motion(const CostModel& costs, const std::vector<BridgeGuard>& bridges, int root,
                                     const std::vector<SplitEvent>& events, double delta) {
   const Geodesic& geo = costs.geodesic();
@@ -128,7 +135,11 @@ std::vector<SweepStep> sweep_motion(const CostModel& costs, const std::vector<Br
     const int a = e.left, b = e.right, o = e.edge;
     const std::string where = "split " + std::to_string(ei) + " (edge " + std::to_string(o) + ")";
     open_guards(o);
-    const double tp = geo.foot(o, e.split_point);
+    // A split point within rounding of a corner of e_o is that corner: as a point of the edge it
+    // would only be checked against the edge's half-plane, and next to a bridged corner the other
+    // face's wedge lies inside that half-plane (Freiburg, split 112: 3 µm from the corner, the
+    // line left through the hole's other side).
+    const double tp = snap_to_corner(geo.foot(o, e.split_point));
     const Site ps = geo.edge_site(o, tp);
     Polyline start;
     if (ei == 0) {
@@ -188,7 +199,7 @@ std::vector<SweepStep> sweep_motion(const CostModel& costs, const std::vector<Br
     // Relax: the two halves slide their ends along e_o from p to where shortest(e_a, e_o) and
     // shortest(e_o, e_b) touch it. A half whose gap is empty (e_a next to e_o) shrinks into the
     // shared corner and is then dropped: a zero-length line guards nothing.
-    auto target = [&](int from) { return geo.foot(o, geo.path_between(from, o).back()); };
+    auto target = [&](int from) { return snap_to_corner(geo.foot(o, geo.path_between(from, o).back())); };
     const double ta = target(a), tb = target(b);
     Family relaxing = [&](double t) -> std::vector<Polyline> {
       const double sa = t >= 1 ? ta : tp + t * (ta - tp), sb = t >= 1 ? tb : tp + t * (tb - tp);

@@ -223,16 +223,7 @@ TEST_P(MapCleared, OnlyGrowsAndEndsComplete) {
                 cleared[3 * cleared.size() / 4]);
 }
 
-INSTANTIATE_TEST_SUITE_P(Maps, MapCleared, ::testing::Values("corridor", "corridor-grooves", "town"));
-
-// Known gap (docs/sweep.md, Known gaps): on Freiburg the check reports 14 cells recontaminated at
-// step 230 (split 112), where a line's end moves onto the corner at which a small hole is bridged
-// and the line turns back by a cell into cleared ground; run with --gtest_also_run_disabled_tests.
-TEST(MapClearedFreiburg, DISABLED_OnlyGrowsAndEndsComplete) {
-  const test::MapPlan* m = test::map_plan("freiburg");
-  if (!m) GTEST_SKIP() << "no Freiburg data beside the checkout";
-  check_cleared(m->map.polygon, m->plan, m->map.delta / 8, "freiburg");
-}
+INSTANTIATE_TEST_SUITE_P(Maps, MapCleared, ::testing::Values("corridor", "corridor-grooves", "town", "freiburg"));
 
 }  // namespace
 }  // namespace gs::sweep
