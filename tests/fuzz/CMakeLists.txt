@@ -6,6 +6,7 @@ add_custom_target(gs_fuzz)
 foreach(src ${harness_sources})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src} input_file.cpp)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # testing/read_rasters.h
   target_link_libraries(${name} PRIVATE gs_core)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)

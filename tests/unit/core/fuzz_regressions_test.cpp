@@ -20,34 +20,19 @@
 #include "core/map_io.h"
 #include "core/raster_io.h"
 #include "testing/paths.h"
+#include "testing/read_rasters.h"
+#include "testing/scratch.h"
 
 namespace gs {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() / ("gs_fuzz_regressions_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  fs::path write(const std::string& name, const std::string& bytes) const {
-    std::ofstream(path / name, std::ios::binary) << bytes;
-    return path / name;
-  }
-};
+using testing::error_of;
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+struct TempDir : testing::TempDir {
+  TempDir() : testing::TempDir("gs_fuzz_regressions") {}
+};
 
 std::string read_bytes(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -166,20 +151,8 @@ const std::map<std::string, std::function<void(const std::string&)>>& readers() 
       {"map", [](const std::string& p) { read_map_spec(p); }},
       {"mission", [](const std::string& p) { read_mission_file(p); }},
       {"flight_log", [](const std::string& p) { trajectories(read_flight_log(p)); }},
-      {"png", [](const std::string& p) {
-         try {
-           read_height_raster(p, nullptr);
-         } catch (const Error&) {
-         }
-         read_rgb_raster(p);
-       }},
-      {"geotiff", [](const std::string& p) {
-         try {
-           read_height_raster(p, nullptr);
-         } catch (const Error&) {
-         }
-         read_rgb_raster(p);
-       }},
+      {"png", [](const std::string& p) { testing::read_as_elevation_and_mask(p); }},
+      {"geotiff", [](const std::string& p) { testing::read_as_elevation_and_mask(p); }},
   };
   return table;
 }

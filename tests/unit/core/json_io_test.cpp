@@ -3,18 +3,12 @@
 #include "core/error.h"
 #include "core/json_io.h"
 #include "core/sha256.h"
+#include "testing/scratch.h"
 
 namespace gs {
 namespace {
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using testing::error_of;
 
 TEST(ParseJson, SyntaxErrorNamesLineAndColumn) {
   std::string msg = error_of([] { parse_json("{\n  \"a\": 1,\n  \"b\": ]\n}", "x.json"); });

@@ -13,6 +13,7 @@
 #include "core/output.h"
 #include "core/raster_io.h"
 #include "testing/paths.h"
+#include "testing/scratch.h"
 #include "testing/verify_scenes.h"
 #include "verify/verify.h"
 
@@ -20,15 +21,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() / ("gs_verify_test_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
+struct TempDir : gs::testing::TempDir {
+  TempDir() : gs::testing::TempDir("gs_verify_test") {}
 };
 
 int run(const std::string& command) {
