@@ -151,93 +151,50 @@ std::vector<LineCell> extend_into_free_space(const std::vector<LineCell>& cells,
   return out;
 }
 
-std::vector<LineCell> band_cells(const std::vector<LineCell>& cells, const Terrain25D& terrain, double width) {
-  std::vector<LineCell> out;
-  if (!(width > 0) || cells.empty()) return out;
-  const Grid<uint8_t>& e = terrain.reachable;
-  const double res = terrain.geo.resolution;
-  const int reach = static_cast<int>(std::ceil(width / res)) + 1;
-  int c0 = cells[0].cell.col, c1 = c0, r0 = cells[0].cell.row, r1 = r0;
-  for (const LineCell& lc : cells) {
-    c0 = std::min(c0, lc.cell.col), c1 = std::max(c1, lc.cell.col);
-    r0 = std::min(r0, lc.cell.row), r1 = std::max(r1, lc.cell.row);
-  }
-  c0 = std::max(0, c0 - reach), r0 = std::max(0, r0 - reach);
-  c1 = std::min(e.cols - 1, c1 + reach), r1 = std::min(e.rows - 1, r1 + reach);
-  if (c0 > c1 || r0 > r1) return out;
-  const int w = c1 - c0 + 1, h = r1 - r0 + 1;
-  const double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> dist(static_cast<size_t>(w) * h, inf);
-  std::vector<double> arc(static_cast<size_t>(w) * h, 0);
-  std::vector<uint8_t> on_line(static_cast<size_t>(w) * h, 0);
-  auto local = [&](int c, int r) { return static_cast<size_t>(r - r0) * w + (c - c0); };
-  using Item = std::pair<double, size_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-  for (const LineCell& lc : cells) {
-    const Cell& c = lc.cell;
-    if (c.col < c0 || c.col > c1 || c.row < r0 || c.row > r1) continue;
-    const size_t k = local(c.col, c.row);
-    on_line[k] = 1;
-    if (!e[c] || dist[k] == 0) continue;
-    dist[k] = 0;
-    arc[k] = lc.arc;
-    queue.push({0.0, k});
-  }
-  // Distances through E (8-neighbour steps): a cell across a wall is not beside the line.
-  while (!queue.empty()) {
-    const auto [d, k] = queue.top();
-    queue.pop();
-    if (d > dist[k]) continue;
-    const int c = static_cast<int>(k % w) + c0, r = static_cast<int>(k / w) + r0;
-    for (int dr = -1; dr <= 1; ++dr)
-      for (int dc = -1; dc <= 1; ++dc) {
-        if (!dc && !dr) continue;
-        const int nc = c + dc, nr = r + dr;
-        if (nc < c0 || nc > c1 || nr < r0 || nr > r1 || !e.at(nc, nr)) continue;
-        const double nd = d + res * ((dc && dr) ? std::sqrt(2.0) : 1.0);
-        const size_t nk = local(nc, nr);
-        if (nd > width + 1e-9 || nd >= dist[nk]) continue;
-        dist[nk] = nd;
-        arc[nk] = arc[k];
-        queue.push({nd, nk});
-      }
-  }
-  for (size_t k = 0; k < dist.size(); ++k)
-    if (dist[k] > 0 && dist[k] < inf && !on_line[k])
-      out.push_back({Cell{static_cast<int>(k % w) + c0, static_cast<int>(k / w) + r0}, arc[k]});
-  std::stable_sort(out.begin(), out.end(), [](const LineCell& a, const LineCell& b) { return a.arc < b.arc; });
-  return out;
-}
-
 namespace {
 
-// Distances through E (8-neighbour steps, metres) from one cell, up to `limit`, in the box
-// around it that the limit allows.
+// Distances through E (8-neighbour steps, metres) from the nearest of `from`, up to `limit`, in
+// the box around them that the limit allows; `source[k]` is the index in `from` of the nearest
+// (the first listed on ties). Sources outside E are none (a wall is not beside anything).
 struct DistanceField {
   int c0 = 0, r0 = 0, w = 0, h = 0;
   std::vector<double> d;
+  std::vector<int> source;
   double at(const Cell& c) const {
     const int x = c.col - c0, y = c.row - r0;
     if (x < 0 || y < 0 || x >= w || y >= h) return std::numeric_limits<double>::infinity();
     return d[static_cast<size_t>(y) * w + x];
   }
+  Cell cell(size_t k) const { return Cell{static_cast<int>(k % w) + c0, static_cast<int>(k / w) + r0}; }
 };
 
-DistanceField distances_through_e(const Terrain25D& terrain, const Cell& from, double limit) {
+DistanceField distances_through_e(const Terrain25D& terrain, const std::vector<Cell>& from, double limit) {
   const Grid<uint8_t>& e = terrain.reachable;
   const double res = terrain.geo.resolution;
   const int reach = static_cast<int>(std::ceil(limit / res)) + 1;
   DistanceField f;
-  f.c0 = std::max(0, from.col - reach), f.r0 = std::max(0, from.row - reach);
-  const int c1 = std::min(e.cols - 1, from.col + reach), r1 = std::min(e.rows - 1, from.row + reach);
+  if (from.empty()) return f;
+  int c0 = from[0].col, c1 = c0, r0 = from[0].row, r1 = r0;
+  for (const Cell& c : from) {
+    c0 = std::min(c0, c.col), c1 = std::max(c1, c.col);
+    r0 = std::min(r0, c.row), r1 = std::max(r1, c.row);
+  }
+  f.c0 = std::max(0, c0 - reach), f.r0 = std::max(0, r0 - reach);
+  c1 = std::min(e.cols - 1, c1 + reach), r1 = std::min(e.rows - 1, r1 + reach);
   f.w = std::max(0, c1 - f.c0 + 1), f.h = std::max(0, r1 - f.r0 + 1);
   f.d.assign(static_cast<size_t>(f.w) * f.h, std::numeric_limits<double>::infinity());
-  if (!e.inside(from) || !e[from]) return f;
+  f.source.assign(f.d.size(), -1);
   using Item = std::pair<double, size_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-  const size_t start = static_cast<size_t>(from.row - f.r0) * f.w + (from.col - f.c0);
-  f.d[start] = 0;
-  queue.push({0.0, start});
+  for (size_t i = 0; i < from.size(); ++i) {
+    const Cell& c = from[i];
+    if (c.col < f.c0 || c.col > c1 || c.row < f.r0 || c.row > r1 || !e[c]) continue;
+    const size_t k = static_cast<size_t>(c.row - f.r0) * f.w + (c.col - f.c0);
+    if (f.d[k] == 0) continue;
+    f.d[k] = 0;
+    f.source[k] = static_cast<int>(i);
+    queue.push({0.0, k});
+  }
   while (!queue.empty()) {
     const auto [d, k] = queue.top();
     queue.pop();
@@ -251,6 +208,7 @@ DistanceField distances_through_e(const Terrain25D& terrain, const Cell& from, d
         const size_t nk = static_cast<size_t>(nr - f.r0) * f.w + (nc - f.c0);
         if (nd > limit + 1e-9 || nd >= f.d[nk]) continue;
         f.d[nk] = nd;
+        f.source[nk] = f.source[k];
         queue.push({nd, nk});
       }
   }
@@ -258,6 +216,23 @@ DistanceField distances_through_e(const Terrain25D& terrain, const Cell& from, d
 }
 
 }  // namespace
+
+std::vector<LineCell> band_cells(const std::vector<LineCell>& cells, const Terrain25D& terrain, double width) {
+  std::vector<LineCell> out;
+  if (!(width > 0) || cells.empty()) return out;
+  std::vector<Cell> line;
+  line.reserve(cells.size());
+  for (const LineCell& lc : cells) line.push_back(lc.cell);
+  const DistanceField f = distances_through_e(terrain, line, width);
+  std::vector<uint8_t> on_line(f.d.size(), 0);
+  for (const Cell& c : line) on_line[static_cast<size_t>(c.row - f.r0) * f.w + (c.col - f.c0)] = 1;
+  for (size_t k = 0; k < f.d.size(); ++k)
+    if (f.d[k] > 0 && f.d[k] < std::numeric_limits<double>::infinity() && !on_line[k])
+      out.push_back({f.cell(k), cells[static_cast<size_t>(f.source[k])].arc});
+  std::stable_sort(out.begin(), out.end(), [](const LineCell& a, const LineCell& b) { return a.arc < b.arc; });
+  return out;
+}
+
 
 std::vector<Cell> swept_by_ends(const std::vector<LineCell>& cells, const std::vector<Cell>& previous,
                                 const Terrain25D& terrain, double limit) {
@@ -274,10 +249,10 @@ std::vector<Cell> swept_by_ends(const std::vector<LineCell>& cells, const std::v
       if (d2 < best) best = d2, nearest = p;
     }
     if (best == 0) continue;  // the end has not moved off the previous lines
-    const DistanceField from_end = distances_through_e(terrain, end, limit + slack);
+    const DistanceField from_end = distances_through_e(terrain, {end}, limit + slack);
     const double apart = from_end.at(nearest);
     if (!(apart <= limit)) continue;
-    const DistanceField from_old = distances_through_e(terrain, nearest, apart + slack);
+    const DistanceField from_old = distances_through_e(terrain, {nearest}, apart + slack);
     for (int y = 0; y < from_old.h; ++y)
       for (int x = 0; x < from_old.w; ++x) {
         const Cell c{x + from_old.c0, y + from_old.r0};
