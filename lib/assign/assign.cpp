@@ -71,7 +71,7 @@ Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission&
     if (t == 0 && !explicit_launch) {
       for (size_t i = 0; i < targets.size(); ++i) chosen[t][i] = static_cast<int>(i);
     } else if (!targets.empty()) {
-      Eigen::MatrixXd cost = travel_time_matrix(at, targets, terrain, limits);
+      const Eigen::MatrixXd cost = travel_time_matrix(at, targets, terrain, limits);
       chosen[t] = hungarian(cost);
     }
     for (size_t i = 0; i < n; ++i)
@@ -97,14 +97,20 @@ Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission&
   };
   // Make before break: a UAV that leaves its pose for one farther than `short_move` waits, in a
   // later departure phase, until every UAV that takes over its place (a step-t waypoint within
-  // `short_move` of where it is) has arrived. Short moves are the lines' own motion and go at once.
+  // `short_move` of where it is) and comes from farther than `far_move` has arrived. Short moves
+  // are the lines' own motion and go at once. A replacement from nearer than a sensor range moves
+  // in lockstep with its neighbours (core/motion.h: GroupTiming), so the barrier holds without
+  // waiting for it; making the UAV wait would instead open a gap on its other side, where a
+  // neighbour moves on without it (Freiburg, step 25).
   const double short_move = 0.5 * mission.sensor_range;
+  const double far_move = mission.sensor_range;
   auto horizontal = [](const Point3& a, const Point3& b) { return std::hypot(a.x - b.x, a.y - b.y); };
   double step_start = 0;
   double distance = 0;
   std::vector<Point3> target(n);
   std::vector<Transfer> transfer(n);
   std::vector<int> phase(n);
+  std::vector<char> lockstep(n);
   for (size_t t = 0; t < steps; ++t) {
     const auto& targets = poses.steps[t].poses;
     const bool moves = t > 0 || explicit_launch;
@@ -123,7 +129,8 @@ Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission&
       for (size_t i = 0; i < n; ++i) {
         if (plan.uavs[i].pose.back() < 0 || horizontal(where[i], target[i]) <= short_move) continue;
         for (size_t j = 0; j < n; ++j)
-          if (j != i && !(where[j] == target[j]) && horizontal(target[j], where[i]) <= short_move)
+          if (j != i && horizontal(where[j], target[j]) > far_move &&
+              horizontal(target[j], where[i]) <= short_move)
             waits_for[i].push_back(j);
       }
       // Phase p: every UAV whose replacements all leave in earlier phases. UAVs that wait for each
@@ -147,13 +154,16 @@ Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission&
       }
     }
     const int phases = n == 0 ? 0 : *std::max_element(phase.begin(), phase.end()) + 1;
+    for (size_t i = 0; i < n; ++i)
+      lockstep[i] = t > 0 && flies_in_lockstep(plan.uavs[i].pose.back(), chosen[t][i]);
+    const std::vector<GroupTiming> timing = step_timings(transfer, phase, lockstep);
     std::vector<double> arrival(n, step_start);
     double departure = step_start, next_start = step_start;
     for (int p = 0; p < phases; ++p) {
       double phase_end = departure;
       for (size_t i = 0; i < n; ++i) {
         if (phase[i] != p) continue;
-        arrival[i] = departure + transfer[i].duration();
+        arrival[i] = departure + transfer[i].duration(timing[i]);
         phase_end = std::max(phase_end, arrival[i]);
       }
       departure = phase_end;

@@ -114,6 +114,11 @@ struct UavPlan {
   std::vector<int> phase;
 };
 
+// Whether a UAV flies its transfer into a step in lockstep with the other UAVs of its departure
+// phase (core/motion.h: GroupTiming): it holds a pose of the lines both before and after, i.e. it
+// is part of the barrier. UAVs that park or fly ahead to a later pose fly on their own.
+inline bool flies_in_lockstep(int pose_before, int pose_after) { return pose_before >= 0 && pose_after >= 0; }
+
 struct Plan {
   int team_size = 0;
   std::vector<UavPlan> uavs;

@@ -138,37 +138,79 @@ double max_terrain_along(const Terrain25D& terrain, double ax, double ay, double
   return best == -std::numeric_limits<double>::infinity() ? 0 : best;
 }
 
-MotionState Transfer::at(double t) const {
-  MotionState s;
-  const double t1 = climb.duration();
-  const double t2 = t1 + cruise.duration();
-  const double total = t2 + descend.duration();
-  if (t <= 0 && total > 0) {
-    s.position = {from.x, from.y, from.z};
-    return s;
+// Flown alone, a transfer is a group of one.
+MotionState Transfer::at(double t) const { return at(t, group_timing({this})); }
+
+GroupTiming group_timing(const std::vector<const Transfer*>& group) {
+  GroupTiming g;
+  const Transfer* longest = nullptr;
+  for (const Transfer* t : group) {
+    g.climb = std::max(g.climb, t->climb.duration());
+    g.descend = std::max(g.descend, t->descend.duration());
+    if (!longest || t->cruise.distance > longest->cruise.distance) longest = t;
   }
-  if (t >= total) {
+  if (longest) g.cruise = longest->cruise;
+  return g;
+}
+
+std::vector<GroupTiming> step_timings(const std::vector<Transfer>& transfers, const std::vector<int>& phase,
+                                      const std::vector<char>& lockstep) {
+  const size_t n = transfers.size();
+  if (phase.size() != n || lockstep.size() != n)
+    throw Error("motion", "step timings need one phase and one lockstep flag per transfer");
+  std::vector<GroupTiming> timing(n);
+  int phases = 0;
+  for (size_t i = 0; i < n; ++i) {
+    if (lockstep[i]) phases = std::max(phases, phase[i] + 1);
+    else timing[i] = group_timing({&transfers[i]});
+  }
+  for (int p = 0; p < phases; ++p) {
+    std::vector<const Transfer*> group;
+    for (size_t i = 0; i < n; ++i)
+      if (lockstep[i] && phase[i] == p) group.push_back(&transfers[i]);
+    const GroupTiming shared = group_timing(group);
+    for (size_t i = 0; i < n; ++i)
+      if (lockstep[i] && phase[i] == p) timing[i] = shared;
+  }
+  return timing;
+}
+
+MotionState Transfer::at(double t, const GroupTiming& group) const {
+  MotionState s;
+  if (distance() <= 0 || t >= group.duration()) {
     s.position = {to.x, to.y, to.z};
     return s;
   }
-  if (t < t1) {
-    s.position = {from.x, from.y, from.z + climb.position(t)};
-    s.velocity.z() = climb.speed(t);
-    s.acceleration.z() = climb.acceleration(t);
+  const double t1 = group.climb;
+  const double t2 = t1 + group.cruise.duration();
+  if (t <= 0) {
+    s.position = {from.x, from.y, from.z};
+    return s;
+  }
+  if (t < t1) {  // climbing, then holding at cruise height until the whole group has climbed
+    const double tau = std::min(t, climb.duration());
+    s.position = {from.x, from.y, from.z + climb.position(tau)};
+    s.velocity.z() = climb.speed(tau);
+    s.acceleration.z() = climb.acceleration(tau);
     return s;
   }
   if (t < t2) {
     const double tau = t - t1;
-    Eigen::Vector2d dir(to.x - from.x, to.y - from.y);
-    const double len = dir.norm();
-    if (len > 0) dir /= len;
-    const Eigen::Vector2d xy = Eigen::Vector2d(from.x, from.y) + dir * cruise.position(tau);
+    Eigen::Vector2d leg(to.x - from.x, to.y - from.y);
+    // The shared profile runs over the group's longest leg; this UAV covers its own leg in the
+    // same time, at speeds and accelerations scaled by the ratio of the lengths (≤ 1).
+    const double scale = group.cruise.distance > 0 ? 1.0 / group.cruise.distance : 0.0;
+    const Eigen::Vector2d xy = Eigen::Vector2d(from.x, from.y) + leg * (group.cruise.position(tau) * scale);
     s.position = {xy.x(), xy.y(), cruise_z};
-    s.velocity.head<2>() = dir * cruise.speed(tau);
-    s.acceleration.head<2>() = dir * cruise.acceleration(tau);
+    s.velocity.head<2>() = leg * (group.cruise.speed(tau) * scale);
+    s.acceleration.head<2>() = leg * (group.cruise.acceleration(tau) * scale);
     return s;
   }
   const double tau = t - t2;
+  if (tau >= descend.duration()) {  // down, and at rest until the group's end
+    s.position = {to.x, to.y, to.z};
+    return s;
+  }
   s.position = {to.x, to.y, cruise_z - descend.position(tau)};
   s.velocity.z() = -descend.speed(tau);
   s.acceleration.z() = -descend.acceleration(tau);

@@ -11,6 +11,7 @@
 // length take no time. When the terrain is low enough the transfer is a single horizontal leg
 // followed or preceded by one vertical leg for the difference of z_A and z_B.
 #include <Eigen/Core>
+#include <vector>
 
 #include "core/geometry.h"
 #include "core/mission.h"
@@ -57,6 +58,22 @@ struct MotionState {
   Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();
 };
 
+// The transfers of one departure group (the UAVs of a step that leave together, docs/flight.md)
+// are flown in lockstep: every UAV climbs; once the slowest climb is over, all fly their
+// horizontal legs on one shared progress profile, the trapezoid of the group's longest leg scaled
+// to each UAV's own length (so at every moment each UAV is at the same fraction of its leg and
+// none exceeds the limits); then all descend. Because the horizontal positions are all the same
+// affine blend of start and end, the horizontal distance between any two UAVs of the group never
+// exceeds the larger of their distances at the start and at the end: a barrier of footprints that
+// overlap before and after the move stays closed during it.
+struct GroupTiming {
+  double climb = 0;         // longest climb, seconds
+  TrapezoidProfile cruise;  // the longest horizontal leg's profile
+  double descend = 0;       // longest descent, seconds
+
+  double duration() const { return climb + cruise.duration() + descend; }
+};
+
 struct Transfer {
   Point3 from, to;
   double cruise_z = 0;
@@ -68,7 +85,22 @@ struct Transfer {
   // State at time t since the start of the transfer; before 0 it is `from` at rest, after
   // duration() it is `to` at rest.
   MotionState at(double t) const;
+
+  // The same transfer flown in lockstep with its group (see GroupTiming): it lasts the group's
+  // duration, or no time at all when it has zero length (a UAV that holds).
+  double duration(const GroupTiming& group) const { return distance() > 0 ? group.duration() : 0; }
+  MotionState at(double t, const GroupTiming& group) const;
 };
+
+// Timing of a group; the transfers may include zero-length ones (UAVs that hold). A group of one
+// is the transfer flown on its own: Transfer::at(t) is at(t, group_timing({this})).
+GroupTiming group_timing(const std::vector<const Transfer*>& group);
+
+// The timing each transfer of one step is flown with: the transfers marked `lockstep` that share a
+// departure phase form one group; every other transfer flies on its own. gs-assign plans with this
+// and gs-fly flies with it, so both agree on every arrival.
+std::vector<GroupTiming> step_timings(const std::vector<Transfer>& transfers, const std::vector<int>& phase,
+                                      const std::vector<char>& lockstep);
 
 struct MotionLimits {
   double max_speed = 1;

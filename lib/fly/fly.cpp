@@ -63,6 +63,7 @@ void validate(const Plan& plan, const FlyOptions& o) {
 struct Uav {
   QuadState state;
   Transfer transfer;
+  GroupTiming group;  // how its transfer is timed (core/motion.h: step_timings)
   double transfer_start = 0;  // +inf while it waits for its departure phase
   int phase = 0;
   bool reached = false;
@@ -114,7 +115,7 @@ FlightResult fly_plan(const Plan& plan, const Terrain25D& terrain, const Mission
     for (Uav& u : uavs)
       if (u.transfer_start == waiting_phase && u.phase <= lowest_open) {
         u.transfer_start = t;
-        deadline = std::max(deadline, t + opt.step_time_factor * u.transfer.duration() + opt.step_time_margin);
+        deadline = std::max(deadline, t + opt.step_time_factor * u.transfer.duration(u.group) + opt.step_time_margin);
         any = true;
       }
     return any;
@@ -128,6 +129,18 @@ FlightResult fly_plan(const Plan& plan, const Terrain25D& terrain, const Mission
       uavs[i].transfer_start = waiting_phase;
       uavs[i].reached = false;
     }
+    // The barrier's UAVs of one departure phase fly their transfers in lockstep, as planned.
+    std::vector<Transfer> transfers(n);
+    std::vector<int> phases(n);
+    std::vector<char> lockstep(n, 0);
+    for (size_t i = 0; i < n; ++i) {
+      transfers[i] = uavs[i].transfer;
+      phases[i] = uavs[i].phase;
+      const auto& pose = plan.uavs[i].pose;
+      lockstep[i] = step > 0 && pose.size() == steps && flies_in_lockstep(pose[step - 1], pose[step]);
+    }
+    const std::vector<GroupTiming> timing = step_timings(transfers, phases, lockstep);
+    for (size_t i = 0; i < n; ++i) uavs[i].group = timing[i];
     result.step_start[step] = t;
     deadline = t;
     release(t);
@@ -165,7 +178,7 @@ FlightResult fly_plan(const Plan& plan, const Terrain25D& terrain, const Mission
       bool all = true;
       for (size_t i = 0; i < n; ++i) {
         Uav& u = uavs[i];
-        if (!u.reached && t >= u.transfer_start + u.transfer.duration()) {
+        if (!u.reached && t >= u.transfer_start + u.transfer.duration(u.group)) {
           const Eigen::Vector3d target = vec(plan.uavs[i].waypoints[step]);
           if ((u.state.position - target).squaredNorm() <= tol2 && u.state.velocity.squaredNorm() <= speed2) {
             u.reached = true;
@@ -219,7 +232,7 @@ FlightResult fly_plan(const Plan& plan, const Terrain25D& terrain, const Mission
     // Control and integration over [t, t + dt).
     for (size_t i = 0; i < n; ++i) {
       Uav& u = uavs[i];
-      const MotionState ref = u.transfer.at(t - u.transfer_start);
+      const MotionState ref = u.transfer.at(t - u.transfer_start, u.group);
       const double error = (ref.position - u.state.position).norm();
       if (!(error <= opt.divergence_distance))  // also catches NaN
         throw Error("fly", "UAV " + std::to_string(i) + " diverged at t = " + num(t) + " s (" +

@@ -48,25 +48,26 @@ PoseSet random_pose_set(uint32_t seed, int steps, int max_team, double extent, d
 }
 
 Plan plan_from_waypoints(const std::vector<std::vector<Point3>>& waypoints, const Terrain25D& terrain,
-                         const Mission& mission) {
+                         const Mission& mission, bool barrier) {
   Plan plan;
-  plan.team_size = static_cast<int>(waypoints.size());
-  plan.uavs.resize(waypoints.size());
+  const size_t n = waypoints.size();
+  plan.team_size = static_cast<int>(n);
+  plan.uavs.resize(n);
   const size_t steps = waypoints.empty() ? 0 : waypoints.front().size();
   double start = 0;
   for (size_t s = 0; s < steps; ++s) {
+    std::vector<Transfer> transfers(n);
+    for (size_t i = 0; i < n; ++i)
+      if (s > 0) transfers[i] = plan_transfer(waypoints[i][s - 1], waypoints[i][s], terrain, mission);
+    const auto timing = step_timings(transfers, std::vector<int>(n, 0), std::vector<char>(n, barrier && s > 0));
     double next = start;
-    for (size_t i = 0; i < waypoints.size(); ++i) {
+    for (size_t i = 0; i < n; ++i) {
       auto& u = plan.uavs[i];
-      double arrival = start;
-      if (s > 0) {
-        const auto tr = plan_transfer(waypoints[i][s - 1], waypoints[i][s], terrain, mission);
-        arrival += tr.duration();
-        plan.planned_total_distance += tr.distance();
-      }
+      const double arrival = start + transfers[i].duration(timing[i]);
+      plan.planned_total_distance += transfers[i].distance();
       u.waypoints.push_back(waypoints[i][s]);
       u.planned_arrival.push_back(arrival);
-      u.pose.push_back(static_cast<int>(i));
+      u.pose.push_back(barrier ? static_cast<int>(i) : -1);
       next = std::max(next, arrival);
     }
     start = next;

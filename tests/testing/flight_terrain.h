@@ -22,9 +22,10 @@ void raise_block(Terrain25D& terrain, double x0, double y0, double x1, double y1
 PoseSet random_pose_set(uint32_t seed, int steps, int max_team, double extent, double z);
 
 // A plan in which UAV i visits waypoints[i][0], waypoints[i][1], ... (all UAVs the same number of
-// steps); pose indices are the UAV index and planned arrivals follow the synchronised motion model
-// of core/motion.h. No launch positions.
+// steps), every step in one departure phase; planned arrivals follow core/motion.h. With `barrier`
+// every UAV holds pose i at every step, so all fly in lockstep (GroupTiming); without, every pose is
+// -1 and each UAV flies its own transfer at full speed. No launch positions.
 Plan plan_from_waypoints(const std::vector<std::vector<Point3>>& waypoints, const Terrain25D& terrain,
-                         const Mission& mission);
+                         const Mission& mission, bool barrier = false);
 
 }  // namespace gs::testing

@@ -37,9 +37,10 @@ double best_step_time(const std::vector<Point3>& from, const std::vector<gs::Pos
   return best;
 }
 
-// Everything a plan promises, checked against the poses it was made from.
+// Everything a plan promises, checked against the poses it was made from. Adds to `late` how many
+// UAVs left a step late (phase > 0), so callers can tell that make before break was exercised.
 void check_invariants(const gs::PoseSet& poses, const gs::Plan& plan, const gs::Terrain25D& t,
-                      const gs::Mission& m, bool default_launch) {
+                      const gs::Mission& m, bool default_launch, size_t* late_count = nullptr) {
   const size_t n = static_cast<size_t>(plan.team_size);
   const size_t steps = poses.steps.size();
   ASSERT_EQ(plan.uavs.size(), n);
@@ -47,6 +48,7 @@ void check_invariants(const gs::PoseSet& poses, const gs::Plan& plan, const gs::
   for (const auto& s : poses.steps) largest = std::max(largest, s.poses.size());
   EXPECT_EQ(n, largest);
   double start = 0, distance = 0;
+  size_t late = 0;
   std::vector<Point3> at(n);
   for (size_t i = 0; i < n; ++i) {
     ASSERT_EQ(plan.uavs[i].waypoints.size(), steps);
@@ -64,6 +66,7 @@ void check_invariants(const gs::PoseSet& poses, const gs::Plan& plan, const gs::
     const auto& targets = poses.steps[s].poses;
     std::vector<int> taken(targets.size(), 0);
     std::vector<double> travel(n, 0);
+    std::vector<gs::Transfer> transfer(n);
     int phases = 0;
     for (size_t i = 0; i < n; ++i) {
       const auto& u = plan.uavs[i];
@@ -83,9 +86,45 @@ void check_invariants(const gs::PoseSet& poses, const gs::Plan& plan, const gs::
         EXPECT_EQ(u.waypoints[s], at[i]) << "a UAV that has just left a line holds where it is";
       }
       if (s > 0 || !default_launch) {
-        const auto tr = gs::plan_transfer(at[i], u.waypoints[s], t, m);
-        travel[i] = tr.duration();
-        distance += tr.distance();
+        transfer[i] = gs::plan_transfer(at[i], u.waypoints[s], t, m);
+        travel[i] = transfer[i].duration();
+        distance += transfer[i].distance();
+      }
+    }
+    // The barrier's UAVs (a pose before and after) of one phase fly in lockstep: they all arrive
+    // after the longest climb, the longest horizontal leg and the longest descent among them.
+    for (int p = 0; p < phases && s > 0; ++p) {
+      double climb = 0, cruise = 0, descend = 0;
+      std::vector<size_t> group;
+      for (size_t i = 0; i < n; ++i) {
+        const auto& u = plan.uavs[i];
+        if (u.phase[s] != p || u.pose[s - 1] < 0 || u.pose[s] < 0) continue;
+        group.push_back(i);
+        climb = std::max(climb, transfer[i].climb.duration());
+        cruise = std::max(cruise, transfer[i].cruise.duration());
+        descend = std::max(descend, transfer[i].descend.duration());
+      }
+      for (size_t i : group)
+        if (transfer[i].distance() > 0) travel[i] = climb + cruise + descend;
+    }
+    // Make before break: a UAV that leaves its pose for one farther than half a sensor range
+    // leaves after every UAV that comes from farther than a sensor range to take its place (a
+    // waypoint within half a sensor range of it); a UAV leaves late only for such a replacement.
+    if (s > 0) {
+      auto flat = [](const Point3& a, const Point3& b) { return std::hypot(a.x - b.x, a.y - b.y); };
+      const double short_move = 0.5 * m.sensor_range, far_move = m.sensor_range;
+      for (size_t i = 0; i < n; ++i) {
+        const auto& u = plan.uavs[i];
+        bool waits = false;
+        if (u.pose[s - 1] >= 0 && flat(at[i], u.waypoints[s]) > short_move)
+          for (size_t j = 0; j < n; ++j)
+            if (j != i && flat(at[j], plan.uavs[j].waypoints[s]) > far_move &&
+                flat(plan.uavs[j].waypoints[s], at[i]) <= short_move) {
+              waits = true;
+              late += u.phase[s] > 0;
+              EXPECT_GE(u.phase[s], plan.uavs[j].phase[s]) << "step " << s << ": " << i << " waits for " << j;
+            }
+        if (!waits) EXPECT_EQ(u.phase[s], 0) << "step " << s << " uav " << i << " has nobody to wait for";
       }
     }
     // Phase p departs when every lower phase has arrived.
@@ -106,17 +145,20 @@ void check_invariants(const gs::PoseSet& poses, const gs::Plan& plan, const gs::
   }
   EXPECT_NEAR(plan.planned_mission_time, start, 1e-9);
   EXPECT_NEAR(plan.planned_total_distance, distance, 1e-9);
+  if (late_count) *late_count += late;
 }
 
 TEST(AssignPlan, InvariantsOnRandomPoseSets) {
   const auto terrain = gs::testing::flat_terrain(60, 60, 0.5);
   const auto m = test_mission();
+  size_t late = 0;
   for (uint32_t seed = 1; seed <= 10; ++seed) {
     const auto poses = gs::testing::random_pose_set(seed, 12, 6, 30.0, 6.0);
     const auto plan = assign_plan(poses, terrain, m);
-    check_invariants(poses, plan, terrain, m, true);
+    check_invariants(poses, plan, terrain, m, true, &late);
     EXPECT_TRUE(plan.launch.empty());
   }
+  EXPECT_GT(late, 0u) << "no UAV waited for a replacement: make before break went untested";
 }
 
 TEST(AssignPlan, EachStepMinimisesTotalTravelTime) {

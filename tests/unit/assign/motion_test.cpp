@@ -175,4 +175,88 @@ TEST(Transfer, RejectsNonFiniteInput) {
                gs::Error);
 }
 
+// Lockstep groups (GroupTiming): seeded random groups over a terrain with a ridge, so climbs,
+// legs and descents all differ.
+TEST(GroupTiming, KeepsTheGroupOnOneBlendAndWithinTheLimits) {
+  auto t = gs::testing::flat_terrain(60, 60, 0.5);
+  gs::testing::raise_block(t, 12, 0, 15, 30, 7.0);
+  const gs::MotionLimits lim{1.2, 0.7, 1.0};
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> xy(1.0, 29.0), z(5.5, 7.5);
+  for (int trial = 0; trial < 40; ++trial) {
+    const size_t n = 2 + static_cast<size_t>(trial % 5);
+    std::vector<gs::Transfer> tr(n);
+    std::vector<const gs::Transfer*> group;
+    auto off_ridge = [&] {  // waypoints beside the ridge, not on it
+      double x = xy(rng);
+      while (x > 11.0 && x < 16.0) x = xy(rng);
+      return Point3{x, xy(rng), z(rng)};
+    };
+    for (size_t i = 0; i < n; ++i) {
+      const Point3 a = off_ridge();
+      // Some hold where they are: a zero-length transfer in the group.
+      const Point3 b = (trial + i) % 4 == 0 ? a : off_ridge();
+      tr[i] = gs::plan_transfer(a, b, t, lim);
+      group.push_back(&tr[i]);
+    }
+    const gs::GroupTiming g = gs::group_timing(group);
+    double longest = 0;
+    for (const auto& x : tr) longest = std::max(longest, x.duration());
+    EXPECT_GE(g.duration(), longest - 1e-12) << "nobody arrives later than the group";
+    auto flat = [](const Eigen::Vector3d& v) { return Eigen::Vector2d(v.x(), v.y()); };
+    const double T = g.duration();
+    for (int k = 0; k <= 600; ++k) {
+      const double time = T * k / 600;
+      double fraction = -1;
+      for (size_t i = 0; i < n; ++i) {
+        const auto s = tr[i].at(time, g);
+        EXPECT_LE(s.velocity.norm(), lim.max_speed + 1e-9);
+        EXPECT_LE(s.acceleration.norm(), lim.max_acceleration + 1e-9);
+        const Eigen::Vector2d a(tr[i].from.x, tr[i].from.y), b(tr[i].to.x, tr[i].to.y);
+        if ((b - a).norm() < 1e-9) {
+          EXPECT_LT((flat(s.position) - a).norm(), 1e-12);
+          continue;
+        }
+        // Every UAV with a horizontal leg is at the same fraction of it.
+        const double f = (flat(s.position) - a).norm() / (b - a).norm();
+        if (fraction < 0) fraction = f;
+        EXPECT_NEAR(f, fraction, 1e-9) << "trial " << trial << " uav " << i << " t " << time;
+        if (s.position.x() > 11.5 && s.position.x() < 15.5 && s.position.y() < 30)
+          EXPECT_GE(s.position.z(), 8.0 - 1e-9) << "over the ridge with clearance";
+      }
+      // Hence no two UAVs are ever farther apart than at the start or at the end.
+      for (size_t i = 0; i < n; ++i)
+        for (size_t j = i + 1; j < n; ++j) {
+          const double d = (flat(tr[i].at(time, g).position) - flat(tr[j].at(time, g).position)).norm();
+          const double before = std::hypot(tr[i].from.x - tr[j].from.x, tr[i].from.y - tr[j].from.y);
+          const double after = std::hypot(tr[i].to.x - tr[j].to.x, tr[i].to.y - tr[j].to.y);
+          EXPECT_LE(d, std::max(before, after) + 1e-9);
+        }
+    }
+    for (size_t i = 0; i < n; ++i) {
+      const auto end = tr[i].at(T, g);
+      EXPECT_EQ(end.position, Eigen::Vector3d(tr[i].to.x, tr[i].to.y, tr[i].to.z));
+      EXPECT_EQ(end.velocity, Eigen::Vector3d::Zero());
+      EXPECT_EQ(tr[i].duration(g), tr[i].distance() > 0 ? T : 0.0);
+    }
+  }
+}
+
+TEST(StepTimings, GroupsTheBarrierByPhaseAndLetsTheOthersFlyAlone) {
+  const auto t = gs::testing::flat_terrain(60, 60, 0.5);
+  const gs::MotionLimits lim{1.0, 1.0, 1.0};
+  std::vector<gs::Transfer> tr{
+      gs::plan_transfer(Point3{2, 2, 6}, Point3{4, 2, 6}, t, lim),    // barrier, phase 0, short
+      gs::plan_transfer(Point3{2, 6, 6}, Point3{12, 6, 6}, t, lim),   // barrier, phase 0, long
+      gs::plan_transfer(Point3{2, 9, 6}, Point3{3, 9, 6}, t, lim),    // barrier, phase 1
+      gs::plan_transfer(Point3{2, 12, 6}, Point3{25, 12, 6}, t, lim), // flies ahead alone
+  };
+  const auto timing = gs::step_timings(tr, {0, 0, 1, 0}, {1, 1, 1, 0});
+  EXPECT_DOUBLE_EQ(tr[0].duration(timing[0]), tr[1].duration());
+  EXPECT_DOUBLE_EQ(tr[1].duration(timing[1]), tr[1].duration());
+  EXPECT_DOUBLE_EQ(tr[2].duration(timing[2]), tr[2].duration());
+  EXPECT_DOUBLE_EQ(tr[3].duration(timing[3]), tr[3].duration());
+  EXPECT_THROW(gs::step_timings(tr, {0, 0}, {1, 1, 1, 0}), gs::Error);
+}
+
 }  // namespace

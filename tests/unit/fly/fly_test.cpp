@@ -177,6 +177,56 @@ TEST(Fly, PhasesReleaseOnArrival) {
       << "then flew its usual leg";
 }
 
+// The barrier's UAVs fly their legs in lockstep (core/motion.h: GroupTiming): a line of three,
+// one of which must climb over a wall, moves by different amounts; a fourth, not on the lines,
+// flies ahead on its own.
+TEST(Fly, BarrierFliesInLockstep) {
+  auto terrain = gs::testing::flat_terrain(100, 100, 0.5);
+  gs::testing::raise_block(terrain, 14, 0, 15, 9, 8.0);  // a wall under UAV 0's first leg only
+  const std::vector<std::vector<Point3>> w{
+      {{10, 5, 6}, {19, 5, 6}, {22, 6, 6}},
+      {{10, 12, 6}, {19, 12, 6}, {20, 13, 6}},
+      {{10, 19, 6}, {11, 19, 6}, {11, 19, 6}},  // holds in the last step
+  };
+  auto plan = gs::testing::plan_from_waypoints(w, terrain, mission(), true);
+  const FlyOptions opt;
+  const auto r = fly_plan(plan, terrain, mission(), opt);
+  for (size_t s = 1; s < 3; ++s) {
+    for (size_t i = 0; i < 3; ++i)
+      EXPECT_NEAR(r.arrival[i][s] - r.step_start[s], plan.uavs[i].planned_arrival[s] - plan.uavs[0].planned_arrival[s - 1],
+                  1.0)
+          << "step " << s << " uav " << i << ": flown as planned";
+    EXPECT_NEAR(r.arrival[0][s], r.arrival[1][s], 0.5) << "the barrier arrives together";
+  }
+  EXPECT_NEAR(r.arrival[2][2], r.step_start[2], 0.01) << "a UAV that holds arrives at once";
+  // From the log: neighbours are never farther apart than at the two ends of the step, up to the
+  // controller's tracking error.
+  std::map<double, std::vector<gs::FlightSample>> by_time;
+  for (const auto& s : r.samples) by_time[s.t].push_back(s);
+  auto flat = [](const Point3& a, const Point3& b) { return std::hypot(a.x - b.x, a.y - b.y); };
+  size_t checked = 0;
+  for (const auto& [t, group] : by_time) {
+    const int step = group[0].step;
+    if (step == 0) continue;
+    for (size_t i = 0; i + 1 < 3; ++i) {
+      const double bound = std::max(flat(w[i][step - 1], w[i + 1][step - 1]), flat(w[i][step], w[i + 1][step]));
+      EXPECT_LE(flat(group[i].position, group[i + 1].position), bound + 2 * r.max_tracking_error + 0.05)
+          << "t = " << t << " uavs " << i << "-" << i + 1;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 200u);
+  // Flown on their own, UAV 1 would be across before UAV 0 has climbed over the wall, and the gap
+  // between them would open far beyond both ends' distances.
+  const auto alone = fly_plan(gs::testing::plan_from_waypoints(w, terrain, mission(), false), terrain, mission(), opt);
+  double widest = 0;
+  for (const auto& s : alone.samples)
+    if (s.step == 1 && s.uav == 0)
+      for (const auto& o : alone.samples)
+        if (o.t == s.t && o.uav == 1) widest = std::max(widest, flat(s.position, o.position));
+  EXPECT_GT(widest, std::max(flat(w[0][0], w[1][0]), flat(w[0][1], w[1][1])) + 1.0);
+}
+
 TEST(Fly, IsDeterministic) {
   const auto terrain = gs::testing::flat_terrain(60, 60, 0.5);
   const auto plan = gs::testing::plan_from_waypoints(
