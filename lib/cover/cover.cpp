@@ -71,6 +71,7 @@ CoverOptions with_mission(CoverOptions options, const Mission& mission, double r
   options.line.margin = mission.cover_margin;
   options.line.band = mission.cover_band;
   options.swept_ends = 2 * mission.delta();
+  options.swept_line = 2 * mission.delta();
   // Douglas–Peucker moves the boundary by at most epsilon cells: one cell more covers the rest.
   options.extension = (mission.epsilon + 1) * resolution;
   return options;
@@ -264,6 +265,80 @@ std::vector<Cell> swept_by_ends(const std::vector<LineCell>& cells, const std::v
   return out;
 }
 
+std::vector<Cell> swept_by_line(const std::vector<LineCell>& cells, const std::vector<Cell>& previous,
+                                const Terrain25D& terrain, double limit) {
+  std::vector<Cell> out;
+  if (cells.empty() || previous.empty() || !(limit > 0)) return out;
+  const double slack = 2 * terrain.geo.resolution;
+  std::vector<Cell> line;
+  line.reserve(cells.size());
+  for (const LineCell& lc : cells) line.push_back(lc.cell);
+  const DistanceField to_line = distances_through_e(terrain, line, limit + slack);
+  const DistanceField to_old = distances_through_e(terrain, previous, limit + slack);
+  std::vector<double> moved(line.size());
+  for (size_t i = 0; i < line.size(); ++i) moved[i] = to_old.at(line[i]);
+  for (size_t k = 0; k < to_line.d.size(); ++k) {
+    const double d = to_line.d[k];
+    if (!(d > 0) || d == std::numeric_limits<double>::infinity()) continue;
+    const double apart = moved[static_cast<size_t>(to_line.source[k])];
+    // Unmoved, nothing swept; farther than the limit, that part of the line is new (a split).
+    if (!(apart > 0 && apart <= limit)) continue;
+    const Cell c = to_line.cell(k);
+    if (d + to_old.at(c) <= apart + slack + 1e-9) out.push_back(c);
+  }
+  return out;
+}
+
+namespace {
+
+// Whether the UAV at `from`, with detection set d, sees `c` within reach (squared, in cells²).
+bool sees_within(const visibility::DetectionSet& d, double reach2, const Cell& from, const Cell& c) {
+  const double dc = c.col - from.col, dr = c.row - from.row;
+  return dc * dc + dr * dr <= reach2 && d.contains(c);
+}
+
+// The whole sensor range, squared, in cells²: what counts for cells that must be seen once.
+double full_reach2(const visibility::DetectionSets& sets) {
+  return std::pow(sets.sensor().sensor_range / sets.terrain().geo.resolution, 2) + 1e-9;
+}
+
+// Greedy set cover of `unseen` at the full sensor range, adding to `poses`. Candidates are the
+// line's cells and the unseen cells themselves; each round takes the one that sees most of what is
+// left (ties: the first in that order).
+void cover_the_rest(const visibility::DetectionSets& sets, const std::vector<LineCell>& cells,
+                    std::vector<Cell> unseen, std::vector<Cell>& poses) {
+  if (unseen.empty()) return;
+  const double full2 = full_reach2(sets);
+  std::vector<Cell> candidates;
+  std::set<std::pair<int, int>> listed;
+  for (const LineCell& lc : cells)
+    if (listed.insert({lc.cell.col, lc.cell.row}).second) candidates.push_back(lc.cell);
+  for (const Cell& c : unseen)
+    if (listed.insert({c.col, c.row}).second) candidates.push_back(c);
+  while (!unseen.empty()) {
+    size_t best_count = 0, best = 0;
+    for (size_t k = 0; k < candidates.size(); ++k) {
+      const Cell& c = candidates[k];
+      const visibility::DetectionSet& d = sets.at(c);
+      size_t count = 0;
+      for (const Cell& u : unseen) count += sees_within(d, full2, c, u) ? 1 : 0;
+      if (count > best_count) {
+        best_count = count;
+        best = k;
+      }
+    }
+    if (best_count == 0)  // an unseen cell is its own candidate and sees itself
+      throw Error("cover: no candidate pose sees cell (" + std::to_string(unseen[0].col) + ", " +
+                  std::to_string(unseen[0].row) + ")");
+    const Cell chosen = candidates[best];
+    const visibility::DetectionSet& d = sets.at(chosen);
+    if (std::find(poses.begin(), poses.end(), chosen) == poses.end()) poses.push_back(chosen);
+    std::erase_if(unseen, [&](const Cell& u) { return sees_within(d, full2, chosen, u); });
+  }
+}
+
+}  // namespace
+
 std::vector<Cell> cover_line(const visibility::DetectionSets& sets, const std::vector<LineCell>& cells,
                              const LineCoverParameters& parameters, const std::vector<Cell>& also) {
   const Terrain25D& terrain = sets.terrain();
@@ -271,15 +346,13 @@ std::vector<Cell> cover_line(const visibility::DetectionSets& sets, const std::v
   const double reach = std::max(0.0, range - parameters.margin) / terrain.geo.resolution;
   const double reach2 = reach * reach + 1e-9;
   auto sees = [&](const visibility::DetectionSet& d, const Cell& from, const Cell& c) {
-    const double dc = c.col - from.col, dr = c.row - from.row;
-    return dc * dc + dr * dr <= reach2 && d.contains(c);
+    return sees_within(d, reach2, from, c);
   };
   // The cells beside the line need to be seen once, not to hold a barrier while the UAVs move:
   // the whole sensor range counts for them, not range − margin.
-  const double full2 = std::pow(range / terrain.geo.resolution, 2) + 1e-9;
+  const double full2 = full_reach2(sets);
   auto sees_once = [&](const visibility::DetectionSet& d, const Cell& from, const Cell& c) {
-    const double dc = c.col - from.col, dr = c.row - from.row;
-    return dc * dc + dr * dr <= full2 && d.contains(c);
+    return sees_within(d, full2, from, c);
   };
 
   // 1. The line's free cells, walked in order along it.
@@ -341,33 +414,7 @@ std::vector<Cell> cover_line(const visibility::DetectionSets& sets, const std::v
     for (const Cell& p : poses) seen = seen || sees_once(sets.at(p), p, c);
     if (!seen) unseen.push_back(c);
   }
-  if (unseen.empty()) return poses;
-  std::vector<Cell> candidates;
-  std::set<std::pair<int, int>> listed;
-  for (const LineCell& lc : cells)
-    if (listed.insert({lc.cell.col, lc.cell.row}).second) candidates.push_back(lc.cell);
-  for (const Cell& c : unseen)
-    if (listed.insert({c.col, c.row}).second) candidates.push_back(c);
-  while (!unseen.empty()) {
-    size_t best_count = 0, best = 0;
-    for (size_t k = 0; k < candidates.size(); ++k) {
-      const Cell& c = candidates[k];
-      const visibility::DetectionSet& d = sets.at(c);
-      size_t count = 0;
-      for (const Cell& u : unseen) count += sees_once(d, c, u) ? 1 : 0;
-      if (count > best_count) {
-        best_count = count;
-        best = k;
-      }
-    }
-    if (best_count == 0)  // an unseen cell is its own candidate and sees itself
-      throw Error("cover: no candidate pose sees cell (" + std::to_string(unseen[0].col) + ", " +
-                  std::to_string(unseen[0].row) + ")");
-    const Cell chosen = candidates[best];
-    const visibility::DetectionSet& d = sets.at(chosen);
-    if (std::find(poses.begin(), poses.end(), chosen) == poses.end()) poses.push_back(chosen);
-    std::erase_if(unseen, [&](const Cell& u) { return sees_once(d, chosen, u); });
-  }
+  cover_the_rest(sets, cells, std::move(unseen), poses);
   return poses;
 }
 
@@ -375,69 +422,116 @@ std::vector<Cell> cover_line(const visibility::DetectionSets& sets, const std::v
   return cover_line(sets, cells, LineCoverParameters{}, {});
 }
 
+namespace {
+
+// Runs fn(t) for every step on `threads` threads; rethrows the error a single thread would have
+// met first.
+template <class Fn>
+void for_each_step(size_t steps, int threads, const Fn& fn) {
+  std::vector<std::exception_ptr> errors(steps);
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t t; (t = next.fetch_add(1)) < steps;) {
+      try {
+        fn(t);
+      } catch (...) {
+        errors[t] = std::current_exception();
+      }
+    }
+  };
+  threads = static_cast<int>(std::min<size_t>(static_cast<size_t>(std::max(threads, 1)), std::max<size_t>(steps, 1)));
+  std::vector<std::thread> pool;
+  for (int i = 1; i < threads; ++i) pool.emplace_back(work);
+  work();
+  for (auto& th : pool) th.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
+}  // namespace
+
 PoseSet cover_sweep(const visibility::DetectionSets& sets, const SweepPlan& sweep,
                     const CoverOptions& options) {
   const Terrain25D& terrain = sets.terrain();
   if (!(sets.sensor().sensor_range > 0))
     throw Error("cover: the sensor range must be > 0, got " + fmt(sets.sensor().sensor_range));
   const size_t steps = sweep.steps.size();
+  const int threads = options.threads > 0 ? options.threads
+                                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  // Every line as cells, continued into E at its ends, and whether it gets poses: zero-length lines
+  // guard nothing (their gap is empty, cost 0) and get none, unless the step has nothing else
+  // (L(1), the root: the team gathers there).
+  std::vector<std::vector<std::vector<LineCell>>> lines(steps);
+  std::vector<std::vector<char>> posed(steps);
+  for_each_step(steps, threads, [&](size_t t) {
+    const SweepStep& step = sweep.steps[t];
+    const bool all_zero = std::all_of(step.lines.begin(), step.lines.end(),
+                                      [](const SweepLine& l) { return zero_length(l.points); });
+    lines[t].resize(step.lines.size());
+    posed[t].resize(step.lines.size());
+    for (size_t l = 0; l < step.lines.size(); ++l) {
+      auto cells = rasterize_line(step.lines[l].points, terrain.geo, terrain.height.cols, terrain.height.rows,
+                                  "sweep step " + std::to_string(t) + ", line " + std::to_string(l));
+      posed[t][l] = all_zero || !zero_length(step.lines[l].points);
+      lines[t][l] = extend_into_free_space(cells, step.lines[l].points, terrain, options.extension);
+    }
+  });
+  // Every line cell of step t (for what the lines of step t + 1 passed over since).
+  auto cells_of_step = [&](size_t t) {
+    std::vector<Cell> out;
+    for (const auto& line : lines[t])
+      for (const LineCell& lc : line) out.push_back(lc.cell);
+    return out;
+  };
   PoseSet result;
   result.steps.resize(steps);
-  std::vector<std::exception_ptr> errors(steps);
-  std::atomic<size_t> next{0};
-  auto work = [&] {
-    for (size_t t; (t = next.fetch_add(1)) < steps;) {
-      try {
-        PoseStep& out = result.steps[t];
-        const SweepStep& step = sweep.steps[t];
-        std::vector<Cell> chosen;
-        // Zero-length lines guard nothing (their gap is empty, cost 0) and get no pose, unless
-        // the step has nothing else (L(1), the root: the team gathers there).
-        const bool all_zero = std::all_of(step.lines.begin(), step.lines.end(),
-                                          [](const SweepLine& l) { return zero_length(l.points); });
-        // Every line cell of the step before, for what the line ends passed over since.
-        std::vector<Cell> previous;
-        if (options.swept_ends > 0 && t > 0)
-          for (size_t l = 0; l < sweep.steps[t - 1].lines.size(); ++l) {
-            const Polyline& line = sweep.steps[t - 1].lines[l].points;
-            auto cells = extend_into_free_space(
-                rasterize_line(line, terrain.geo, terrain.height.cols, terrain.height.rows,
-                               "sweep step " + std::to_string(t - 1) + ", line " + std::to_string(l)),
-                line, terrain, options.extension);
-            for (const LineCell& lc : cells) previous.push_back(lc.cell);
-          }
-        for (size_t l = 0; l < step.lines.size(); ++l) {
-          auto cells = rasterize_line(step.lines[l].points, terrain.geo, terrain.height.cols,
-                                      terrain.height.rows,
-                                      "sweep step " + std::to_string(t) + ", line " + std::to_string(l));
-          if (!all_zero && zero_length(step.lines[l].points)) continue;
-          cells = extend_into_free_space(cells, step.lines[l].points, terrain, options.extension);
-          const std::vector<Cell> swept = swept_by_ends(cells, previous, terrain, options.swept_ends);
-          for (const Cell& c : cover_line(sets, cells, options.line, swept)) {
-            if (std::find(chosen.begin(), chosen.end(), c) != chosen.end()) continue;
-            chosen.push_back(c);
-            Point2 centre = terrain.geo.cell_centre(c);
-            out.poses.push_back(
-                {{centre.x(), centre.y(),
-                  static_cast<double>(terrain.height[c]) + sets.sensor().flight_height},
-                 static_cast<int>(l)});
-          }
-        }
-      } catch (...) {
-        errors[t] = std::current_exception();
-      }
-    }
+  std::vector<std::vector<Cell>> chosen(steps);
+  auto add_pose = [&](size_t t, const Cell& c, size_t l) {
+    if (std::find(chosen[t].begin(), chosen[t].end(), c) != chosen[t].end()) return;
+    chosen[t].push_back(c);
+    const Point2 centre = terrain.geo.cell_centre(c);
+    result.steps[t].poses.push_back(
+        {{centre.x(), centre.y(), static_cast<double>(terrain.height[c]) + sets.sensor().flight_height},
+         static_cast<int>(l)});
   };
-  int threads = options.threads > 0 ? options.threads
-                                    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = static_cast<int>(std::min<size_t>(static_cast<size_t>(threads), std::max<size_t>(steps, 1)));
-  std::vector<std::thread> pool;
-  for (int i = 1; i < threads; ++i) pool.emplace_back(work);
-  work();
-  for (auto& th : pool) th.join();
-  // The error a single thread would have met first.
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  // 1. Each line with its band and what its ends passed over.
+  for_each_step(steps, threads, [&](size_t t) {
+    const std::vector<Cell> previous =
+        options.swept_ends > 0 && t > 0 ? cells_of_step(t - 1) : std::vector<Cell>{};
+    for (size_t l = 0; l < lines[t].size(); ++l) {
+      const auto& cells = lines[t][l];
+      if (!posed[t][l]) continue;
+      for (const Cell& c : cover_line(sets, cells, options.line, swept_by_ends(cells, previous, terrain, options.swept_ends)))
+        add_pose(t, c, l);
+    }
+  });
+  // 2. What each line passed over since the step before and no pose of either step sees.
+  if (options.swept_line > 0) {
+    std::vector<std::vector<std::pair<Cell, size_t>>> extra(steps);
+    const double full2 = full_reach2(sets);
+    for_each_step(steps, threads, [&](size_t t) {
+      if (t == 0) return;
+      const std::vector<Cell> previous = cells_of_step(t - 1);
+      std::vector<Cell> watching = chosen[t - 1];
+      watching.insert(watching.end(), chosen[t].begin(), chosen[t].end());
+      for (size_t l = 0; l < lines[t].size(); ++l) {
+        const auto& cells = lines[t][l];
+        if (!posed[t][l]) continue;
+        std::vector<Cell> unseen;
+        for (const Cell& c : swept_by_line(cells, previous, terrain, options.swept_line)) {
+          if (!traversable(terrain.terrain[c])) continue;
+          bool seen = false;
+          for (const Cell& p : watching) seen = seen || sees_within(sets.at(p), full2, p, c);
+          if (!seen) unseen.push_back(c);
+        }
+        std::vector<Cell> more;
+        cover_the_rest(sets, cells, std::move(unseen), more);
+        for (const Cell& c : more) extra[t].push_back({c, l});
+      }
+    });
+    for (size_t t = 0; t < steps; ++t)
+      for (const auto& [c, l] : extra[t]) add_pose(t, c, l);
+  }
   for (const PoseStep& s : result.steps)
     result.team_size = std::max(result.team_size, static_cast<int>(s.poses.size()));
   return result;

@@ -27,7 +27,14 @@
 // candidate (a line cell, or one of those cells itself) that sees most of what is left. They need
 // to be seen once, not to hold a barrier, so the whole s_range counts for them. That is where
 // 2.5D costs UAVs: a wall foot or a groove the line's own poses cannot look into needs poses of
-// its own.
+// its own. (3) Once every step has its poses: what each whole line passed over since the step
+// before (swept_by_line) and no pose of either step sees, again by greedy set cover at full
+// s_range, added to the step after the poses of parts 1 and 2. A cell the line passes between two
+// steps is contaminated until a UAV sees it; seen by a pose of the step before (still ahead of the
+// line) or of the step itself (behind it), it is clear once the line has passed, since the
+// footprints move on with the line. Seen by neither, it stays contaminated behind the line, walled
+// in by footprints, and floods the cleared side as soon as they move on (Freiburg, step 32: a
+// pocket 3 m behind a line moving 1 m per step, out of reach of both steps' poses).
 //
 // Zero-length lines. A line whose vertices all coincide (a half that has shrunk into a corner
 // between two reached edges, or a line about to grow from a boundary point) has an empty gap
@@ -71,10 +78,13 @@ struct CoverOptions {
   // Also see what each line end passed over since the previous step (swept_by_ends), searched up
   // to this many metres from the end (0: off).
   double swept_ends = 0;
+  // Also see what each whole line passed over since the previous step and neither step's poses
+  // see (swept_by_line), searched up to this many metres from the line (0: off).
+  double swept_line = 0;
 };
 
 // The options the pipeline uses: margin = mission.cover_margin, band = mission.cover_band,
-// swept_ends = 2δ (mission.delta()),
+// swept_ends = swept_line = 2δ (mission.delta()),
 // extension = (epsilon + 1) cells (Douglas–Peucker moves the boundary by at most epsilon cells;
 // a longer extension, s_range, broke town's guarantee: it ran lines along walls and past bridge
 // ends and changed the assignment for the worse).
@@ -99,6 +109,15 @@ std::vector<LineCell> extend_into_free_space(const std::vector<LineCell>& cells,
 // The cells of E within `width` metres of the line (through E, 8-neighbour steps), not on it, each
 // with the arc length of the line cell it is nearest to; sorted by that arc length.
 std::vector<LineCell> band_cells(const std::vector<LineCell>& cells, const Terrain25D& terrain, double width);
+
+// What the whole line passed over since the previous step: with b(x) the cell of `cells` nearest
+// to x through E and a(b) the distance through E from b to `previous` (every line cell of the step
+// before), the cells x of E with d(x, b(x)) + d(x, previous) <= a(b(x)) + 2 cells — the strip
+// between the two positions of the line, one-sided (nothing ahead of the new line or behind the
+// old one beyond the 2-cell slack). Line cells that did not move, or moved farther than `limit`
+// metres (a part that is new after a split), sweep nothing.
+std::vector<Cell> swept_by_line(const std::vector<LineCell>& cells, const std::vector<Cell>& previous,
+                                const Terrain25D& terrain, double limit);
 
 // What the ends of a line passed over since the previous step. Between two steps a line's end
 // slides along a wall by up to δ, and the strip of wall foot it passes is where no footprint

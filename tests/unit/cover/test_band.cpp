@@ -1,5 +1,5 @@
-// The band beside a line (cover_band), what line ends pass over between steps (swept_by_ends),
-// and lines continued into E beyond their ends.
+// The band beside a line (cover_band), what line ends and whole lines pass over between steps
+// (swept_by_ends, swept_by_line), and lines continued into E beyond their ends.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -133,6 +133,68 @@ TEST(SweptByEnds, CoverSeesWhatTheEndsPassed) {
     }
     EXPECT_TRUE(seen) << c.col << "," << c.row;
   }
+}
+
+TEST(SweptByLine, TheStripBetweenTheTwoPositionsAndNothingElse) {
+  const auto t = field_with_wall();
+  const auto before = line_to_wall(t, 40), after = line_to_wall(t, 44);  // moved by 1 m
+  const auto swept = gs::cover::swept_by_line(after, cells_of(before), t, 2.0);
+  auto has = [&](int c, int r) { return std::find(swept.begin(), swept.end(), Cell{c, r}) != swept.end(); };
+  for (int c = 21; c <= 59; ++c)
+    for (int r = 41; r <= 43; ++r) EXPECT_TRUE(has(c, r)) << "between the lines: " << c << "," << r;
+  for (const Cell& c : swept) {
+    EXPECT_TRUE(t.reachable[c]) << "only cells of E";
+    EXPECT_TRUE(c.row >= 39 && c.row <= 45) << c.col << "," << c.row << ": nothing ahead of or behind the strip";
+    for (const auto& lc : after) EXPECT_FALSE(lc.cell == c) << "not the line's own cells";
+  }
+  EXPECT_TRUE(gs::cover::swept_by_line(after, cells_of(after), t, 2.0).empty()) << "a line that did not move";
+  EXPECT_TRUE(gs::cover::swept_by_line(after, cells_of(before), t, 0.5).empty()) << "a move beyond the limit";
+  // A line that grew: its new part, far from the old line, swept nothing.
+  const auto short_before = gs::cover::rasterize_line(
+      {t.geo.cell_centre(20, 40), t.geo.cell_centre(35, 40)}, t.geo, 80, 80);
+  for (const Cell& c : gs::cover::swept_by_line(after, cells_of(short_before), t, 2.0))
+    EXPECT_LE(c.col, 35 + 8) << c.col << "," << c.row << ": beside the part that was there before";
+}
+
+// Two steps 3 m apart with a sensor range of 2 m: the middle of the strip is out of reach of every
+// pose on either line. The whole-line sweep adds poses for it; without it, it stays unseen.
+TEST(SweptByLine, CoverSweepSeesWhatNeitherStepSaw) {
+  const auto t = field_with_wall();
+  gs::visibility::DetectionSets sets(t, sensing());
+  gs::SweepPlan plan;
+  for (int row : {28, 40}) {
+    gs::SweepStep step;
+    gs::SweepLine line;
+    line.points = {t.geo.cell_centre(20, row), t.geo.cell_centre(59, row)};
+    step.lines.push_back(line);
+    plan.steps.push_back(step);
+  }
+  gs::cover::CoverOptions options;
+  options.line = gs::cover::LineCoverParameters{0.25, 0};
+  const auto plain = gs::cover::cover_sweep(sets, plan, options);
+  options.swept_line = 4.0;
+  const auto watched = gs::cover::cover_sweep(sets, plan, options);
+  EXPECT_EQ(watched.steps[0].poses.size(), plain.steps[0].poses.size()) << "nothing was swept before step 0";
+  EXPECT_GT(watched.steps[1].poses.size(), plain.steps[1].poses.size());
+  for (size_t k = 0; k < plain.steps[1].poses.size(); ++k)
+    EXPECT_EQ(watched.steps[1].poses[k].position, plain.steps[1].poses[k].position) << "the line's own poses first";
+  const double reach = 2.0 / 0.25;
+  auto seen_by = [&](const gs::PoseSet& poses, const Cell& c) {
+    for (const auto& step : poses.steps)
+      for (const auto& p : step.poses) {
+        const Cell at = t.geo.cell_of(p.position.x, p.position.y);
+        const double dc = c.col - at.col, dr = c.row - at.row;
+        if (dc * dc + dr * dr <= reach * reach + 1e-9 && sets.at(at).contains(c)) return true;
+      }
+    return false;
+  };
+  size_t unseen_before = 0;
+  for (int c = 21; c <= 58; ++c)
+    for (int r = 29; r <= 39; ++r) {
+      EXPECT_TRUE(seen_by(watched, Cell{c, r})) << c << "," << r;
+      unseen_before += !seen_by(plain, Cell{c, r});
+    }
+  EXPECT_GT(unseen_before, 0u) << "the test needs a strip the lines' own poses leave unseen";
 }
 
 TEST(Extension, ContinuesIntoEUntilItsEdgeAndNoFurther) {
