@@ -505,24 +505,31 @@ PoseSet cover_sweep(const visibility::DetectionSets& sets, const SweepPlan& swee
         add_pose(t, c, l);
     }
   });
-  // 2. What each line passed over since the step before and no pose of either step sees.
+  // 3. What each line passed over since the step before and the step's poses leave unseen, except
+  // cells within the cover margin of the old line that its poses saw: the old line was the barrier,
+  // seen with that margin to spare, so what lies that close to it was clear and stays behind the
+  // moving line. Anything farther may lose its footprint before the line reaches it.
   if (options.swept_line > 0) {
     std::vector<std::vector<std::pair<Cell, size_t>>> extra(steps);
     const double full2 = full_reach2(sets);
+    const double beside_old = std::max(options.line.margin, 1.5 * terrain.geo.resolution);
     for_each_step(steps, threads, [&](size_t t) {
       if (t == 0) return;
       const std::vector<Cell> previous = cells_of_step(t - 1);
-      std::vector<Cell> watching = chosen[t - 1];
-      watching.insert(watching.end(), chosen[t].begin(), chosen[t].end());
+      const DistanceField to_old = distances_through_e(terrain, previous, beside_old);
+      auto seen_by = [&](const std::vector<Cell>& poses, const Cell& c) {
+        for (const Cell& p : poses)
+          if (sees_within(sets.at(p), full2, p, c)) return true;
+        return false;
+      };
       for (size_t l = 0; l < lines[t].size(); ++l) {
         const auto& cells = lines[t][l];
         if (!posed[t][l]) continue;
         std::vector<Cell> unseen;
         for (const Cell& c : swept_by_line(cells, previous, terrain, options.swept_line)) {
-          if (!traversable(terrain.terrain[c])) continue;
-          bool seen = false;
-          for (const Cell& p : watching) seen = seen || sees_within(sets.at(p), full2, p, c);
-          if (!seen) unseen.push_back(c);
+          if (!traversable(terrain.terrain[c]) || seen_by(chosen[t], c)) continue;
+          if (to_old.at(c) <= beside_old && seen_by(chosen[t - 1], c)) continue;
+          unseen.push_back(c);
         }
         std::vector<Cell> more;
         cover_the_rest(sets, cells, std::move(unseen), more);

@@ -28,13 +28,16 @@
 // to be seen once, not to hold a barrier, so the whole s_range counts for them. That is where
 // 2.5D costs UAVs: a wall foot or a groove the line's own poses cannot look into needs poses of
 // its own. (3) Once every step has its poses: what each whole line passed over since the step
-// before (swept_by_line) and no pose of either step sees, again by greedy set cover at full
-// s_range, added to the step after the poses of parts 1 and 2. A cell the line passes between two
-// steps is contaminated until a UAV sees it; seen by a pose of the step before (still ahead of the
-// line) or of the step itself (behind it), it is clear once the line has passed, since the
-// footprints move on with the line. Seen by neither, it stays contaminated behind the line, walled
-// in by footprints, and floods the cleared side as soon as they move on (Freiburg, step 32: a
-// pocket 3 m behind a line moving 1 m per step, out of reach of both steps' poses).
+// before (swept_by_line) and the step's poses leave unseen, again by greedy set cover at full
+// s_range, added to the step after the poses of parts 1 and 2; cells within the cover margin of the
+// old line that a pose of the step before saw are exempt. A cell the line passes between two steps
+// was contaminated (or may be again: a footprint ahead of the line can lose it before the line
+// arrives); unseen once the line has passed, it stays contaminated behind the line, walled in by
+// footprints, and floods the cleared side as soon as they move on (Freiburg, step 32: a pocket
+// 3 m behind a line moving 1 m per step; step 111: a cell seen by the step before, lost during
+// the transfer). Cells that close to the old line were its barrier, seen with the margin to
+// spare, and stay behind the moving line: demanding them again costs a UAV at every corner of
+// the corridors, for nothing.
 //
 // Zero-length lines. A line whose vertices all coincide (a half that has shrunk into a corner
 // between two reached edges, or a line about to grow from a boundary point) has an empty gap
@@ -78,8 +81,8 @@ struct CoverOptions {
   // Also see what each line end passed over since the previous step (swept_by_ends), searched up
   // to this many metres from the end (0: off).
   double swept_ends = 0;
-  // Also see what each whole line passed over since the previous step and neither step's poses
-  // see (swept_by_line), searched up to this many metres from the line (0: off).
+  // Also see, at each step, what each whole line passed over since the previous step
+  // (swept_by_line, part 3 above), searched up to this many metres from the line (0: off).
   double swept_line = 0;
 };
 

@@ -156,9 +156,12 @@ TEST(SweptByLine, TheStripBetweenTheTwoPositionsAndNothingElse) {
     EXPECT_LE(c.col, 35 + 8) << c.col << "," << c.row << ": beside the part that was there before";
 }
 
-// Two steps 3 m apart with a sensor range of 2 m: the middle of the strip is out of reach of every
-// pose on either line. The whole-line sweep adds poses for it; without it, it stays unseen.
-TEST(SweptByLine, CoverSweepSeesWhatNeitherStepSaw) {
+// Two steps 3 m apart with a sensor range of 2 m: poses on the old line see the first 2 m of the
+// strip, poses on the new line its last 2 m, and the middle lies beyond both at the strip's ends.
+// The whole-line sweep makes the step that passed the strip see all of it, except the cells within
+// the cover margin of the old line, which the old line's poses saw (its barrier); without it, some
+// of the strip stays unseen.
+TEST(SweptByLine, CoverSweepSeesTheStripAtTheStepThatPassedIt) {
   const auto t = field_with_wall();
   gs::visibility::DetectionSets sets(t, sensing());
   gs::SweepPlan plan;
@@ -170,7 +173,7 @@ TEST(SweptByLine, CoverSweepSeesWhatNeitherStepSaw) {
     plan.steps.push_back(step);
   }
   gs::cover::CoverOptions options;
-  options.line = gs::cover::LineCoverParameters{0.25, 0};
+  options.line = gs::cover::LineCoverParameters{0.25, 0};  // margin: one cell
   const auto plain = gs::cover::cover_sweep(sets, plan, options);
   options.swept_line = 4.0;
   const auto watched = gs::cover::cover_sweep(sets, plan, options);
@@ -179,22 +182,25 @@ TEST(SweptByLine, CoverSweepSeesWhatNeitherStepSaw) {
   for (size_t k = 0; k < plain.steps[1].poses.size(); ++k)
     EXPECT_EQ(watched.steps[1].poses[k].position, plain.steps[1].poses[k].position) << "the line's own poses first";
   const double reach = 2.0 / 0.25;
-  auto seen_by = [&](const gs::PoseSet& poses, const Cell& c) {
-    for (const auto& step : poses.steps)
-      for (const auto& p : step.poses) {
-        const Cell at = t.geo.cell_of(p.position.x, p.position.y);
-        const double dc = c.col - at.col, dr = c.row - at.row;
-        if (dc * dc + dr * dr <= reach * reach + 1e-9 && sets.at(at).contains(c)) return true;
-      }
+  auto seen_at = [&](const gs::PoseSet& poses, size_t step, const Cell& c) {
+    for (const auto& p : poses.steps[step].poses) {
+      const Cell at = t.geo.cell_of(p.position.x, p.position.y);
+      const double dc = c.col - at.col, dr = c.row - at.row;
+      if (dc * dc + dr * dr <= reach * reach + 1e-9 && sets.at(at).contains(c)) return true;
+    }
     return false;
   };
-  size_t unseen_before = 0;
+  size_t unseen_before = 0, only_before = 0;
   for (int c = 21; c <= 58; ++c)
     for (int r = 29; r <= 39; ++r) {
-      EXPECT_TRUE(seen_by(watched, Cell{c, r})) << c << "," << r;
-      unseen_before += !seen_by(plain, Cell{c, r});
+      const Cell x{c, r};
+      if (r == 29) EXPECT_TRUE(seen_at(watched, 0, x) || seen_at(watched, 1, x)) << c << "," << r;
+      else EXPECT_TRUE(seen_at(watched, 1, x)) << c << "," << r << ": farther than the margin from the old line";
+      unseen_before += !seen_at(plain, 0, x) && !seen_at(plain, 1, x);
+      only_before += r > 29 && seen_at(plain, 0, x) && !seen_at(plain, 1, x);
     }
-  EXPECT_GT(unseen_before, 0u) << "the test needs a strip the lines' own poses leave unseen";
+  EXPECT_GT(unseen_before, 0u) << "the test needs cells no step's own poses see";
+  EXPECT_GT(only_before, 0u) << "the test needs cells only the old line's poses see";
 }
 
 TEST(Extension, ContinuesIntoEUntilItsEdgeAndNoFurther) {
