@@ -6,12 +6,13 @@
 #include <exception>
 #include <iterator>
 #include <limits>
-#include <queue>
+#include <map>
 #include <set>
 #include <sstream>
 #include <thread>
 
 #include "core/error.h"
+#include "cover/distance.h"
 
 namespace gs::cover {
 namespace {
@@ -72,6 +73,7 @@ CoverOptions with_mission(CoverOptions options, const Mission& mission, double r
   options.line.band = mission.cover_band;
   options.swept_ends = 2 * mission.delta();
   options.swept_line = 2 * mission.delta();
+  options.unseen_cells = true;
   // Douglas–Peucker moves the boundary by at most epsilon cells: one cell more covers the rest.
   options.extension = (mission.epsilon + 1) * resolution;
   return options;
@@ -149,143 +151,6 @@ std::vector<LineCell> extend_into_free_space(const std::vector<LineCell>& cells,
   const double end_arc = cells.back().arc;
   for (const LineCell& lc : after)
     if (!(lc.cell == out.back().cell)) out.push_back({lc.cell, end_arc + lc.arc});
-  return out;
-}
-
-namespace {
-
-// Distances through E (8-neighbour steps, metres) from the nearest of `from`, up to `limit`, in
-// the box around them that the limit allows; `source[k]` is the index in `from` of the nearest
-// (the first listed on ties). Sources outside E are none (a wall is not beside anything).
-struct DistanceField {
-  int c0 = 0, r0 = 0, w = 0, h = 0;
-  std::vector<double> d;
-  std::vector<int> source;
-  double at(const Cell& c) const {
-    const int x = c.col - c0, y = c.row - r0;
-    if (x < 0 || y < 0 || x >= w || y >= h) return std::numeric_limits<double>::infinity();
-    return d[static_cast<size_t>(y) * w + x];
-  }
-  Cell cell(size_t k) const { return Cell{static_cast<int>(k % w) + c0, static_cast<int>(k / w) + r0}; }
-};
-
-DistanceField distances_through_e(const Terrain25D& terrain, const std::vector<Cell>& from, double limit) {
-  const Grid<uint8_t>& e = terrain.reachable;
-  const double res = terrain.geo.resolution;
-  const int reach = static_cast<int>(std::ceil(limit / res)) + 1;
-  DistanceField f;
-  if (from.empty()) return f;
-  int c0 = from[0].col, c1 = c0, r0 = from[0].row, r1 = r0;
-  for (const Cell& c : from) {
-    c0 = std::min(c0, c.col), c1 = std::max(c1, c.col);
-    r0 = std::min(r0, c.row), r1 = std::max(r1, c.row);
-  }
-  f.c0 = std::max(0, c0 - reach), f.r0 = std::max(0, r0 - reach);
-  c1 = std::min(e.cols - 1, c1 + reach), r1 = std::min(e.rows - 1, r1 + reach);
-  f.w = std::max(0, c1 - f.c0 + 1), f.h = std::max(0, r1 - f.r0 + 1);
-  f.d.assign(static_cast<size_t>(f.w) * f.h, std::numeric_limits<double>::infinity());
-  f.source.assign(f.d.size(), -1);
-  using Item = std::pair<double, size_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-  for (size_t i = 0; i < from.size(); ++i) {
-    const Cell& c = from[i];
-    if (c.col < f.c0 || c.col > c1 || c.row < f.r0 || c.row > r1 || !e[c]) continue;
-    const size_t k = static_cast<size_t>(c.row - f.r0) * f.w + (c.col - f.c0);
-    if (f.d[k] == 0) continue;
-    f.d[k] = 0;
-    f.source[k] = static_cast<int>(i);
-    queue.push({0.0, k});
-  }
-  while (!queue.empty()) {
-    const auto [d, k] = queue.top();
-    queue.pop();
-    if (d > f.d[k]) continue;
-    const int c = static_cast<int>(k % f.w) + f.c0, r = static_cast<int>(k / f.w) + f.r0;
-    for (int dr = -1; dr <= 1; ++dr)
-      for (int dc = -1; dc <= 1; ++dc) {
-        const int nc = c + dc, nr = r + dr;
-        if ((!dc && !dr) || nc < f.c0 || nc > c1 || nr < f.r0 || nr > r1 || !e.at(nc, nr)) continue;
-        const double nd = d + res * ((dc && dr) ? std::sqrt(2.0) : 1.0);
-        const size_t nk = static_cast<size_t>(nr - f.r0) * f.w + (nc - f.c0);
-        if (nd > limit + 1e-9 || nd >= f.d[nk]) continue;
-        f.d[nk] = nd;
-        f.source[nk] = f.source[k];
-        queue.push({nd, nk});
-      }
-  }
-  return f;
-}
-
-}  // namespace
-
-std::vector<LineCell> band_cells(const std::vector<LineCell>& cells, const Terrain25D& terrain, double width) {
-  std::vector<LineCell> out;
-  if (!(width > 0) || cells.empty()) return out;
-  std::vector<Cell> line;
-  line.reserve(cells.size());
-  for (const LineCell& lc : cells) line.push_back(lc.cell);
-  const DistanceField f = distances_through_e(terrain, line, width);
-  std::vector<uint8_t> on_line(f.d.size(), 0);
-  for (const Cell& c : line) on_line[static_cast<size_t>(c.row - f.r0) * f.w + (c.col - f.c0)] = 1;
-  for (size_t k = 0; k < f.d.size(); ++k)
-    if (f.d[k] > 0 && f.d[k] < std::numeric_limits<double>::infinity() && !on_line[k])
-      out.push_back({f.cell(k), cells[static_cast<size_t>(f.source[k])].arc});
-  std::stable_sort(out.begin(), out.end(), [](const LineCell& a, const LineCell& b) { return a.arc < b.arc; });
-  return out;
-}
-
-
-std::vector<Cell> swept_by_ends(const std::vector<LineCell>& cells, const std::vector<Cell>& previous,
-                                const Terrain25D& terrain, double limit) {
-  std::vector<Cell> out;
-  if (cells.empty() || previous.empty() || !(limit > 0)) return out;
-  const double slack = 2 * terrain.geo.resolution;
-  std::set<std::pair<int, int>> listed;
-  for (const LineCell& lc : cells) listed.insert({lc.cell.col, lc.cell.row});
-  for (const Cell& end : {cells.front().cell, cells.back().cell}) {
-    Cell nearest = previous.front();
-    long best = std::numeric_limits<long>::max();
-    for (const Cell& p : previous) {
-      const long dc = p.col - end.col, dr = p.row - end.row, d2 = dc * dc + dr * dr;
-      if (d2 < best) best = d2, nearest = p;
-    }
-    if (best == 0) continue;  // the end has not moved off the previous lines
-    const DistanceField from_end = distances_through_e(terrain, {end}, limit + slack);
-    const double apart = from_end.at(nearest);
-    if (!(apart <= limit)) continue;
-    const DistanceField from_old = distances_through_e(terrain, {nearest}, apart + slack);
-    for (int y = 0; y < from_old.h; ++y)
-      for (int x = 0; x < from_old.w; ++x) {
-        const Cell c{x + from_old.c0, y + from_old.r0};
-        if (from_old.d[static_cast<size_t>(y) * from_old.w + x] + from_end.at(c) <= apart + slack + 1e-9 &&
-            listed.insert({c.col, c.row}).second)
-          out.push_back(c);
-      }
-  }
-  return out;
-}
-
-std::vector<Cell> swept_by_line(const std::vector<LineCell>& cells, const std::vector<Cell>& previous,
-                                const Terrain25D& terrain, double limit) {
-  std::vector<Cell> out;
-  if (cells.empty() || previous.empty() || !(limit > 0)) return out;
-  const double slack = 2 * terrain.geo.resolution;
-  std::vector<Cell> line;
-  line.reserve(cells.size());
-  for (const LineCell& lc : cells) line.push_back(lc.cell);
-  const DistanceField to_line = distances_through_e(terrain, line, limit + slack);
-  const DistanceField to_old = distances_through_e(terrain, previous, limit + slack);
-  std::vector<double> moved(line.size());
-  for (size_t i = 0; i < line.size(); ++i) moved[i] = to_old.at(line[i]);
-  for (size_t k = 0; k < to_line.d.size(); ++k) {
-    const double d = to_line.d[k];
-    if (!(d > 0) || d == std::numeric_limits<double>::infinity()) continue;
-    const double apart = moved[static_cast<size_t>(to_line.source[k])];
-    // Unmoved, nothing swept; farther than the limit, that part of the line is new (a split).
-    if (!(apart > 0 && apart <= limit)) continue;
-    const Cell c = to_line.cell(k);
-    if (d + to_old.at(c) <= apart + slack + 1e-9) out.push_back(c);
-  }
   return out;
 }
 
@@ -538,6 +403,40 @@ PoseSet cover_sweep(const visibility::DetectionSets& sets, const SweepPlan& swee
     });
     for (size_t t = 0; t < steps; ++t)
       for (const auto& [c, l] : extra[t]) add_pose(t, c, l);
+  }
+  // 4. Cells of E that no pose of any step sees: cells that no line passes (between the simplified
+  // polygon's edge and the real wall, beside a bridge). Never seen, they stay contaminated and
+  // flood whatever clears around them. Each is seen at the last step whose lines pass closest to
+  // it (by then, as a rule, the line is passing it or has just passed).
+  if (options.unseen_cells) {
+    Grid<uint8_t> seen(terrain.height.cols, terrain.height.rows, 0);
+    for (size_t t = 0; t < steps; ++t)
+      for (const Cell& p : chosen[t]) sets.at(p).for_each([&](Cell c) { seen.at(c.col, c.row) = 1; });
+    std::map<std::pair<size_t, size_t>, std::vector<Cell>> orphans;  // (step, line) -> cells
+    for (int r = 0; r < terrain.height.rows; ++r)
+      for (int c = 0; c < terrain.height.cols; ++c) {
+        const Cell x{c, r};
+        if (seen[x] || !terrain.reachable.inside(x) || !terrain.reachable[x] || !traversable(terrain.terrain[x])) continue;
+        double best = std::numeric_limits<double>::infinity();
+        std::pair<size_t, size_t> at{0, 0};
+        for (size_t t = 0; t < steps; ++t)
+          for (size_t l = 0; l < lines[t].size(); ++l) {
+            if (!posed[t][l]) continue;
+            for (const LineCell& lc : lines[t][l]) {
+              const double d = std::hypot(lc.cell.col - c, lc.cell.row - r);
+              if (d <= best + 0.5) {  // ties (within half a cell) go to the later step
+                if (d < best) best = d;
+                at = {t, l};
+              }
+            }
+          }
+        if (best < std::numeric_limits<double>::infinity()) orphans[at].push_back(x);
+      }
+    for (auto& [where, cells] : orphans) {
+      std::vector<Cell> more;
+      cover_the_rest(sets, lines[where.first][where.second], std::move(cells), more);
+      for (const Cell& c : more) add_pose(where.first, c, where.second);
+    }
   }
   for (const PoseStep& s : result.steps)
     result.team_size = std::max(result.team_size, static_cast<int>(s.poses.size()));

@@ -37,7 +37,11 @@
 // 3 m behind a line moving 1 m per step; step 111: a cell seen by the step before, lost during
 // the transfer). Cells that close to the old line were its barrier, seen with the margin to
 // spare, and stay behind the moving line: demanding them again costs a UAV at every corner of
-// the corridors, for nothing.
+// the corridors, for nothing. (4) Every cell of E that no pose of any step sees then (cells no line
+// passes: between the simplified polygon's edge and the real wall, beside a bridge) is seen once,
+// at the last step whose lines pass closest to it (Euclidean distance to the line cells; ties
+// within half a cell go to the later step), by the same set cover. Cost: the unseen cells times
+// all line cells of all steps, which is small as long as the sweep covers the map.
 //
 // Zero-length lines. A line whose vertices all coincide (a half that has shrunk into a corner
 // between two reached edges, or a line about to grow from a boundary point) has an empty gap
@@ -84,6 +88,9 @@ struct CoverOptions {
   // Also see, at each step, what each whole line passed over since the previous step
   // (swept_by_line, part 3 above), searched up to this many metres from the line (0: off).
   double swept_line = 0;
+  // Also see, once, every cell of E that no pose sees otherwise, at the last step whose lines pass
+  // closest to it (part 4 above).
+  bool unseen_cells = false;
 };
 
 // The options the pipeline uses: margin = mission.cover_margin, band = mission.cover_band,

@@ -156,6 +156,20 @@ TEST(SweptByLine, TheStripBetweenTheTwoPositionsAndNothingElse) {
     EXPECT_LE(c.col, 35 + 8) << c.col << "," << c.row << ": beside the part that was there before";
 }
 
+// A sweep of two steps, one line each, across the field from column 20 to the wall along the
+// given rows.
+gs::SweepPlan two_steps(const gs::Terrain25D& t, int first_row, int second_row) {
+  gs::SweepPlan plan;
+  for (int row : {first_row, second_row}) {
+    gs::SweepStep step;
+    gs::SweepLine line;
+    line.points = {t.geo.cell_centre(20, row), t.geo.cell_centre(59, row)};
+    step.lines.push_back(line);
+    plan.steps.push_back(step);
+  }
+  return plan;
+}
+
 // Two steps 3 m apart with a sensor range of 2 m: poses on the old line see the first 2 m of the
 // strip, poses on the new line its last 2 m, and the middle lies beyond both at the strip's ends.
 // The whole-line sweep makes the step that passed the strip see all of it, except the cells within
@@ -164,14 +178,7 @@ TEST(SweptByLine, TheStripBetweenTheTwoPositionsAndNothingElse) {
 TEST(SweptByLine, CoverSweepSeesTheStripAtTheStepThatPassedIt) {
   const auto t = field_with_wall();
   gs::visibility::DetectionSets sets(t, sensing());
-  gs::SweepPlan plan;
-  for (int row : {28, 40}) {
-    gs::SweepStep step;
-    gs::SweepLine line;
-    line.points = {t.geo.cell_centre(20, row), t.geo.cell_centre(59, row)};
-    step.lines.push_back(line);
-    plan.steps.push_back(step);
-  }
+  const gs::SweepPlan plan = two_steps(t, 28, 40);
   gs::cover::CoverOptions options;
   options.line = gs::cover::LineCoverParameters{0.25, 0};  // margin: one cell
   const auto plain = gs::cover::cover_sweep(sets, plan, options);
@@ -201,6 +208,39 @@ TEST(SweptByLine, CoverSweepSeesTheStripAtTheStepThatPassedIt) {
     }
   EXPECT_GT(unseen_before, 0u) << "the test needs cells no step's own poses see";
   EXPECT_GT(only_before, 0u) << "the test needs cells only the old line's poses see";
+}
+
+// Cells of E that no line passes (here: everything beyond the two lines' ends and beyond their
+// reach) are seen once each, at the last step whose lines pass closest; nothing is left unseen.
+TEST(UnseenCells, EveryCellOfEIsSeenOnceAtTheStepThatPassesClosest) {
+  const auto t = field_with_wall();
+  gs::visibility::DetectionSets sets(t, sensing());
+  const gs::SweepPlan plan = two_steps(t, 28, 40);
+  gs::cover::CoverOptions options;
+  options.line = gs::cover::LineCoverParameters{0.25, 0};
+  const auto plain = gs::cover::cover_sweep(sets, plan, options);
+  options.unseen_cells = true;
+  const auto all = gs::cover::cover_sweep(sets, plan, options);
+  auto counts = gs::cover::coverage_counts(sets, plain);
+  size_t unseen_before = 0;
+  for (int r = 0; r < 80; ++r)
+    for (int c = 0; c < 80; ++c) unseen_before += t.reachable.at(c, r) && counts.at(c, r) == 0;
+  EXPECT_GT(unseen_before, 0u);
+  counts = gs::cover::coverage_counts(sets, all);
+  for (int r = 0; r < 80; ++r)
+    for (int c = 0; c < 80; ++c)
+      if (t.reachable.at(c, r)) EXPECT_GT(counts.at(c, r), 0) << c << "," << r;
+  // (10, 34) lies as far from either line: the later step sees it.
+  const double reach = 2.0 / 0.25;
+  bool seen_late = false;
+  for (const auto& p : all.steps[1].poses) {
+    const Cell at = t.geo.cell_of(p.position.x, p.position.y);
+    const double dc = 10 - at.col, dr = 34 - at.row;
+    seen_late = seen_late || (dc * dc + dr * dr <= reach * reach + 1e-9 && sets.at(at).contains(Cell{10, 34}));
+  }
+  EXPECT_TRUE(seen_late);
+  for (size_t k = 0; k < plain.steps[1].poses.size(); ++k)
+    EXPECT_EQ(all.steps[1].poses[k].position, plain.steps[1].poses[k].position) << "the lines' own poses first";
 }
 
 TEST(Extension, ContinuesIntoEUntilItsEdgeAndNoFurther) {
