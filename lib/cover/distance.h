@@ -26,4 +26,9 @@ struct DistanceField {
 // (the first listed on ties). Sources outside E are none (a wall is not beside anything).
 DistanceField distances_through_e(const Terrain25D& terrain, const std::vector<Cell>& from, double limit);
 
+// The cells of `cells` inside the bounding box of `around` grown by `margin` cells on every side.
+// A source farther than that from every cell of `around` cannot be within margin × resolution of
+// any of them through E, so distance fields near `around` need only these (and stay small boxes).
+std::vector<Cell> cells_near(const std::vector<Cell>& cells, const std::vector<Cell>& around, int margin);
+
 }  // namespace gs::cover

@@ -59,6 +59,19 @@ DistanceField distances_through_e(const Terrain25D& terrain, const std::vector<C
   return f;
 }
 
+std::vector<Cell> cells_near(const std::vector<Cell>& cells, const std::vector<Cell>& around, int margin) {
+  std::vector<Cell> out;
+  if (around.empty()) return out;
+  int c0 = around[0].col, c1 = c0, r0 = around[0].row, r1 = r0;
+  for (const Cell& c : around) {
+    c0 = std::min(c0, c.col), c1 = std::max(c1, c.col);
+    r0 = std::min(r0, c.row), r1 = std::max(r1, c.row);
+  }
+  for (const Cell& c : cells)
+    if (c.col >= c0 - margin && c.col <= c1 + margin && c.row >= r0 - margin && c.row <= r1 + margin) out.push_back(c);
+  return out;
+}
+
 std::vector<LineCell> band_cells(const std::vector<LineCell>& cells, const Terrain25D& terrain, double width) {
   std::vector<LineCell> out;
   if (!(width > 0) || cells.empty()) return out;
@@ -114,10 +127,24 @@ std::vector<Cell> swept_by_line(const std::vector<LineCell>& cells, const std::v
   std::vector<Cell> line;
   line.reserve(cells.size());
   for (const LineCell& lc : cells) line.push_back(lc.cell);
-  const DistanceField to_line = distances_through_e(terrain, line, limit + slack);
-  const DistanceField to_old = distances_through_e(terrain, previous, limit + slack);
+  // A line that has not moved (a guard, most lines of a step) swept nothing: skip the searches.
+  std::set<std::pair<int, int>> old_cells;
+  for (const Cell& c : previous) old_cells.insert({c.col, c.row});
+  if (std::all_of(line.begin(), line.end(), [&](const Cell& c) { return old_cells.count({c.col, c.row}) > 0; }))
+    return out;
+  // Only the old cells that can be within the limit of the strip: the step's other lines may lie
+  // across the map, and a field spanning them all would cost a map-sized box per line.
+  const int reach = static_cast<int>(std::ceil((limit + slack) / terrain.geo.resolution)) + 1;
+  const DistanceField to_old = distances_through_e(terrain, cells_near(previous, line, 2 * reach), limit + slack);
   std::vector<double> moved(line.size());
-  for (size_t i = 0; i < line.size(); ++i) moved[i] = to_old.at(line[i]);
+  double farthest = 0;
+  for (size_t i = 0; i < line.size(); ++i) {
+    moved[i] = to_old.at(line[i]);
+    if (moved[i] <= limit) farthest = std::max(farthest, moved[i]);
+  }
+  if (!(farthest > 0)) return out;
+  // The strip lies within the farthest move (plus the slack) of the line.
+  const DistanceField to_line = distances_through_e(terrain, line, farthest + slack);
   for (size_t k = 0; k < to_line.d.size(); ++k) {
     const double d = to_line.d[k];
     if (!(d > 0) || d == std::numeric_limits<double>::infinity()) continue;
