@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <thread>
 
+#include "core/terrain.h"
 #include "cover/cover.h"
 #include "testing/terrain_freiburg.h"
 #include "testing/terrain_synthetic.h"
@@ -69,6 +70,9 @@ int main() {
     o.quantum = 0.05;
     loaded = testing::random_terrain(1, 610, 1031, o);
   }
+  // E, as load_map computes it (the largest component: no start cell here), so that the cover's
+  // strips and its pass over unseen cells run as in the pipeline.
+  loaded->reachable = reachable_free_space(loaded->terrain, std::nullopt);
   const Terrain25D& t = *loaded;
   const Mission mission = testing::freiburg_sensing();
   const SweepPlan plan = synthetic_sweep(t, mission.delta());
@@ -92,8 +96,12 @@ int main() {
     auto t0 = std::chrono::steady_clock::now();
     double c0 = cpu_seconds();
     visibility::DetectionSets sets(t, mission);  // fresh: every run computes its own sets
-    // The pipeline's options: margin, line extension, what the line ends pass over.
-    PoseSet poses = cover::cover_sweep(sets, plan, cover::with_mission({threads}, mission, t.geo.resolution));
+    // The pipeline's options (margin, line extension, what the line ends and whole lines pass
+    // over) but for the pass over unseen cells, timed on its own below: these fronts leave the
+    // map's top and bottom edges unswept, which no real sweep does.
+    cover::CoverOptions options = cover::with_mission({threads}, mission, t.geo.resolution);
+    options.unseen_cells = false;
+    PoseSet poses = cover::cover_sweep(sets, plan, options);
     double dt = seconds_since(t0), cpu = cpu_seconds() - c0;
     size_t total = 0;
     for (const auto& s : poses.steps) total += s.poses.size();
@@ -110,6 +118,15 @@ int main() {
                 threads, dt, cpu, sets.cached(), poses.team_size, total,
                 same ? "" : " (DIFFERS from 1 thread!)", peak_rss_kib() / 1024);
     if (threads == 1) reference = std::move(poses);
+  }
+  {
+    auto t0 = std::chrono::steady_clock::now();
+    visibility::DetectionSets sets(t, mission);
+    PoseSet poses = cover::cover_sweep(sets, plan, cover::with_mission({hw}, mission, t.geo.resolution));
+    size_t total = 0;
+    for (const auto& s : poses.steps) total += s.poses.size();
+    std::printf("with the pass over unseen cells, %d thread(s): %.2f s wall, team size %d, %zu poses\n", hw,
+                seconds_since(t0), poses.team_size, total);
   }
   auto t0 = std::chrono::steady_clock::now();
   auto counts = cover::coverage_counts(t, reference, mission);
