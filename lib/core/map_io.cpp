@@ -133,7 +133,13 @@ Mission resolve_mission(const MissionOptions& options, const MapSpec* map) {
 std::vector<std::filesystem::path> mission_sources(const MissionOptions& options, const MapSpec* map) {
   std::vector<std::filesystem::path> files;
   if (map && !map->mission_path.empty()) files.emplace_back(map->mission_path);
-  if (!options.mission_file.empty()) files.emplace_back(options.mission_file);
+  // --mission naming the map's own mission file (as Makefile.pipeline does) is one input, not two.
+  auto same_file = [](const std::filesystem::path& a, const std::filesystem::path& b) {
+    std::error_code ec;
+    return std::filesystem::equivalent(a, b, ec) && !ec;
+  };
+  if (!options.mission_file.empty() && !(!files.empty() && same_file(files.front(), options.mission_file)))
+    files.emplace_back(options.mission_file);
   return files;
 }
 

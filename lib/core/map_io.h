@@ -40,7 +40,8 @@ Mission resolve_mission(const MissionOptions& options, const MapSpec* map);
 const std::vector<std::string>& stage_parameter_keys(const std::string& stage);
 
 Json mission_to_json(const Mission& m, const std::vector<std::string>& keys);
-// The files a resolved mission came from, for an output's "inputs".
+// The files a resolved mission came from, for an output's "inputs": the map's mission file, then
+// --mission unless it is that same file.
 std::vector<std::filesystem::path> mission_sources(const MissionOptions& options, const MapSpec* map);
 
 }  // namespace gs

@@ -147,5 +147,22 @@ TEST(MissionFile, OverridesInOrderAndRejectsUnknownKeys) {
   }
 }
 
+TEST(MissionFile, TheMapsOwnMissionGivenAgainIsOneInput) {
+  const fs::path file = scratch("own-mission.json"), other = scratch("other-mission.json");
+  std::ofstream(file) << R"({"schema": "gs-mission/1"})";
+  std::ofstream(other) << R"({"schema": "gs-mission/1"})";
+  MapSpec map;
+  map.mission_path = file.string();
+  MissionOptions options;
+  EXPECT_EQ(mission_sources(options, &map).size(), 1u);
+  // The same file by another path (as Makefile.pipeline passes it) counts once.
+  options.mission_file = (file.parent_path() / "." / file.filename()).string();
+  ASSERT_EQ(mission_sources(options, &map).size(), 1u);
+  EXPECT_EQ(mission_sources(options, &map)[0], fs::path(map.mission_path));
+  options.mission_file = other.string();
+  EXPECT_EQ(mission_sources(options, &map).size(), 2u);
+  EXPECT_EQ(mission_sources(options, nullptr).size(), 1u);
+}
+
 }  // namespace
 }  // namespace gs
