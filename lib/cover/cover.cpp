@@ -381,7 +381,6 @@ PoseSet cover_sweep(const visibility::DetectionSets& sets, const SweepPlan& swee
     for_each_step(steps, threads, [&](size_t t) {
       if (t == 0) return;
       const std::vector<Cell> previous = cells_of_step(t - 1);
-      const int near = static_cast<int>(std::ceil((options.swept_line + beside_old) / terrain.geo.resolution)) + 4;
       auto seen_by = [&](const std::vector<Cell>& poses, const Cell& c) {
         for (const Cell& p : poses)
           if (sees_within(sets.at(p), full2, p, c)) return true;
@@ -390,13 +389,13 @@ PoseSet cover_sweep(const visibility::DetectionSets& sets, const SweepPlan& swee
       for (size_t l = 0; l < lines[t].size(); ++l) {
         const auto& cells = lines[t][l];
         if (!posed[t][l]) continue;
-        std::vector<Cell> line;
-        for (const LineCell& lc : cells) line.push_back(lc.cell);
-        const DistanceField to_old = distances_through_e(terrain, cells_near(previous, line, near), beside_old);
+        std::vector<double> from_old;
+        const std::vector<Cell> swept = swept_by_line(cells, previous, terrain, options.swept_line, &from_old);
         std::vector<Cell> unseen;
-        for (const Cell& c : swept_by_line(cells, previous, terrain, options.swept_line)) {
+        for (size_t k = 0; k < swept.size(); ++k) {
+          const Cell& c = swept[k];
           if (!traversable(terrain.terrain[c]) || seen_by(chosen[t], c)) continue;
-          if (to_old.at(c) <= beside_old && seen_by(chosen[t - 1], c)) continue;
+          if (from_old[k] <= beside_old && seen_by(chosen[t - 1], c)) continue;
           unseen.push_back(c);
         }
         std::vector<Cell> more;

@@ -126,8 +126,9 @@ std::vector<LineCell> band_cells(const std::vector<LineCell>& cells, const Terra
 // between the two positions of the line, one-sided (nothing ahead of the new line or behind the
 // old one beyond the 2-cell slack). Line cells that did not move, or moved farther than `limit`
 // metres (a part that is new after a split), sweep nothing.
+// `from_old`, when given, receives each returned cell's distance through E to `previous`.
 std::vector<Cell> swept_by_line(const std::vector<LineCell>& cells, const std::vector<Cell>& previous,
-                                const Terrain25D& terrain, double limit);
+                                const Terrain25D& terrain, double limit, std::vector<double>* from_old = nullptr);
 
 // What the ends of a line passed over since the previous step. Between two steps a line's end
 // slides along a wall by up to δ, and the strip of wall foot it passes is where no footprint

@@ -26,6 +26,10 @@ struct DistanceField {
 // (the first listed on ties). Sources outside E are none (a wall is not beside anything).
 DistanceField distances_through_e(const Terrain25D& terrain, const std::vector<Cell>& from, double limit);
 
+struct LineCell;
+// The cells of a rasterised line, without their arc lengths.
+std::vector<Cell> cells_of(const std::vector<LineCell>& line);
+
 // The cells of `cells` inside the bounding box of `around` grown by `margin` cells on every side.
 // A source farther than that from every cell of `around` cannot be within margin × resolution of
 // any of them through E, so distance fields near `around` need only these (and stay small boxes).

@@ -59,6 +59,13 @@ DistanceField distances_through_e(const Terrain25D& terrain, const std::vector<C
   return f;
 }
 
+std::vector<Cell> cells_of(const std::vector<LineCell>& line) {
+  std::vector<Cell> out;
+  out.reserve(line.size());
+  for (const LineCell& lc : line) out.push_back(lc.cell);
+  return out;
+}
+
 std::vector<Cell> cells_near(const std::vector<Cell>& cells, const std::vector<Cell>& around, int margin) {
   std::vector<Cell> out;
   if (around.empty()) return out;
@@ -75,9 +82,7 @@ std::vector<Cell> cells_near(const std::vector<Cell>& cells, const std::vector<C
 std::vector<LineCell> band_cells(const std::vector<LineCell>& cells, const Terrain25D& terrain, double width) {
   std::vector<LineCell> out;
   if (!(width > 0) || cells.empty()) return out;
-  std::vector<Cell> line;
-  line.reserve(cells.size());
-  for (const LineCell& lc : cells) line.push_back(lc.cell);
+  const std::vector<Cell> line = cells_of(cells);
   const DistanceField f = distances_through_e(terrain, line, width);
   std::vector<uint8_t> on_line(f.d.size(), 0);
   for (const Cell& c : line) on_line[static_cast<size_t>(c.row - f.r0) * f.w + (c.col - f.c0)] = 1;
@@ -120,13 +125,12 @@ std::vector<Cell> swept_by_ends(const std::vector<LineCell>& cells, const std::v
 }
 
 std::vector<Cell> swept_by_line(const std::vector<LineCell>& cells, const std::vector<Cell>& previous,
-                                const Terrain25D& terrain, double limit) {
+                                const Terrain25D& terrain, double limit, std::vector<double>* from_old) {
   std::vector<Cell> out;
+  if (from_old) from_old->clear();
   if (cells.empty() || previous.empty() || !(limit > 0)) return out;
   const double slack = 2 * terrain.geo.resolution;
-  std::vector<Cell> line;
-  line.reserve(cells.size());
-  for (const LineCell& lc : cells) line.push_back(lc.cell);
+  const std::vector<Cell> line = cells_of(cells);
   // A line that has not moved (a guard, most lines of a step) swept nothing: skip the searches.
   std::set<std::pair<int, int>> old_cells;
   for (const Cell& c : previous) old_cells.insert({c.col, c.row});
@@ -152,7 +156,11 @@ std::vector<Cell> swept_by_line(const std::vector<LineCell>& cells, const std::v
     // Unmoved, nothing swept; farther than the limit, that part of the line is new (a split).
     if (!(apart > 0 && apart <= limit)) continue;
     const Cell c = to_line.cell(k);
-    if (d + to_old.at(c) <= apart + slack + 1e-9) out.push_back(c);
+    const double old = to_old.at(c);
+    if (d + old <= apart + slack + 1e-9) {
+      out.push_back(c);
+      if (from_old) from_old->push_back(old);
+    }
   }
   return out;
 }

@@ -201,8 +201,11 @@ TEST(SweptByLine, CoverSweepSeesTheStripAtTheStepThatPassedIt) {
   for (int c = 21; c <= 58; ++c)
     for (int r = 29; r <= 39; ++r) {
       const Cell x{c, r};
-      if (r == 29) EXPECT_TRUE(seen_at(watched, 0, x) || seen_at(watched, 1, x)) << c << "," << r;
-      else EXPECT_TRUE(seen_at(watched, 1, x)) << c << "," << r << ": farther than the margin from the old line";
+      if (r == 29) {
+        EXPECT_TRUE(seen_at(watched, 0, x) || seen_at(watched, 1, x)) << c << "," << r;
+      } else {
+        EXPECT_TRUE(seen_at(watched, 1, x)) << c << "," << r << ": farther than the margin from the old line";
+      }
       unseen_before += !seen_at(plain, 0, x) && !seen_at(plain, 1, x);
       only_before += r > 29 && seen_at(plain, 0, x) && !seen_at(plain, 1, x);
     }
@@ -229,7 +232,9 @@ TEST(UnseenCells, EveryCellOfEIsSeenOnceAtTheStepThatPassesClosest) {
   counts = gs::cover::coverage_counts(sets, all);
   for (int r = 0; r < 80; ++r)
     for (int c = 0; c < 80; ++c)
-      if (t.reachable.at(c, r)) EXPECT_GT(counts.at(c, r), 0) << c << "," << r;
+      if (t.reachable.at(c, r)) {
+        EXPECT_GT(counts.at(c, r), 0) << c << "," << r;
+      }
   // (10, 34) lies as far from either line: the later step sees it.
   const double reach = 2.0 / 0.25;
   bool seen_late = false;
