@@ -5,6 +5,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2.h>
 
+#include <cmath>
 #include <vector>
 
 namespace gs {
@@ -25,5 +26,14 @@ struct Point3 {
   double x = 0, y = 0, z = 0;
   friend bool operator==(const Point3&, const Point3&) = default;
 };
+
+inline double distance_between(const Point2& a, const Point2& b) {
+  return std::hypot(a.x() - b.x(), a.y() - b.y());
+}
+
+// The point a fraction t of the way from a to b (t outside [0, 1] extrapolates).
+inline Point2 lerp(const Point2& a, const Point2& b, double t) {
+  return Point2(a.x() + t * (b.x() - a.x()), a.y() + t * (b.y() - a.y()));
+}
 
 }  // namespace gs

@@ -80,9 +80,6 @@ struct RingState {
   }
 };
 
-bool adjacent_conflict(const Point2& a, const Point2& b, const Point2& c) {
-  return CGAL::orientation(a, b, c) == CGAL::COLLINEAR && (b - a) * (c - b) < 0;
-}
 
 struct Seg {
   size_t ring, a, b;
@@ -147,9 +144,9 @@ PolygonWithHoles simplify_rings(const PolygonWithHoles& polygon, double epsilon_
       const Seg& t = segs[y];
       bool conflict;
       if (s.ring == t.ring && s.b == t.a)
-        conflict = adjacent_conflict(geom[x].source(), geom[x].target(), geom[y].target());
+        conflict = detail::folds_back(geom[x].source(), geom[x].target(), geom[y].target());
       else if (s.ring == t.ring && t.b == s.a)
-        conflict = adjacent_conflict(geom[y].source(), geom[y].target(), geom[x].target());
+        conflict = detail::folds_back(geom[y].source(), geom[y].target(), geom[x].target());
       else
         conflict = CGAL::do_intersect(geom[x], geom[y]);
       if (conflict) fix.insert({s.ring, s.a}), fix.insert({t.ring, t.a});

@@ -8,6 +8,12 @@
 
 namespace gs::simplify::detail {
 
+// Two consecutive edges a→b→c that fold back onto each other overlap without crossing, which a
+// plain intersection test between neighbours (they share b) cannot see.
+inline bool folds_back(const Point2& a, const Point2& b, const Point2& c) {
+  return CGAL::orientation(a, b, c) == CGAL::COLLINEAR && (b - a) * (c - b) < 0;
+}
+
 class SegmentGrid {
  public:
   explicit SegmentGrid(const std::vector<Segment2>& segments);

@@ -23,12 +23,6 @@ namespace {
 
 std::string ring_name(size_t k) { return k == 0 ? "outer ring" : "hole " + std::to_string(k - 1); }
 
-// Edges e_i (v_i → v_{i+1}) and e_j of one ring, j ≠ i, adjacent at shared vertex: they may
-// meet only there, so they conflict iff collinear and folding back.
-bool adjacent_conflict(const Point2& a, const Point2& b, const Point2& c) {
-  return CGAL::orientation(a, b, c) == CGAL::COLLINEAR && (b - a) * (c - b) < 0;
-}
-
 }  // namespace
 
 void validate(const PolygonWithHoles& polygon) {
@@ -64,8 +58,8 @@ void validate(const PolygonWithHoles& polygon) {
       const size_t n = rings[ka]->size();
       const Ring& r = *rings[ka];
       bool conflict;
-      if ((ia + 1) % n == ib) conflict = adjacent_conflict(r[ia], r[ib], r[(ib + 1) % n]);
-      else if ((ib + 1) % n == ia) conflict = adjacent_conflict(r[ib], r[ia], r[(ia + 1) % n]);
+      if ((ia + 1) % n == ib) conflict = detail::folds_back(r[ia], r[ib], r[(ib + 1) % n]);
+      else if ((ib + 1) % n == ia) conflict = detail::folds_back(r[ib], r[ia], r[(ia + 1) % n]);
       else conflict = CGAL::do_intersect(segs[a], segs[b]);
       if (conflict)
         throw Error(ring_name(ka) + " intersects itself (edges " + std::to_string(ia) + " and " +

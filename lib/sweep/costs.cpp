@@ -4,12 +4,6 @@
 #include <cmath>
 
 namespace gs::sweep {
-namespace {
-
-double dist(const Point2& a, const Point2& b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); }
-
-}  // namespace
-
 CostModel::CostModel(const Geodesic& geodesic, double sensor_range, int samples_per_edge)
     : geo_(geodesic), range_(sensor_range), samples_per_edge_(std::max(2, samples_per_edge)),
       cache_(geodesic.size()) {}
@@ -125,7 +119,7 @@ double CostModel::split_metres(int o, int i, int j, double* t_out) const {
     }
   }
   const Point2 p0 = geo_.vertex(o), p1 = geo_.vertex(o + 1);
-  const double len = dist(p0, p1);
+  const double len = distance_between(p0, p1);
   const double dx = (p1.x() - p0.x()) / len, dy = (p1.y() - p0.y()) / len;
   // Position along e_o (t) and signed offset from its line, of a corner.
   auto project = [&](const Point2& q, double& t, double& h) {

@@ -13,10 +13,6 @@ int orientation(const Point2& a, const Point2& b, const Point2& c) {
   return static_cast<int>(CGAL::orientation(a, b, c));
 }
 
-double dist(const Point2& a, const Point2& b) {
-  return std::hypot(a.x() - b.x(), a.y() - b.y());
-}
-
 }  // namespace
 
 Geodesic::Geodesic(std::vector<Point2> vertices) : v_(std::move(vertices)) {
@@ -59,7 +55,7 @@ Geodesic::Geodesic(std::vector<Point2> vertices) : v_(std::move(vertices)) {
   build_edge_fields();
 }
 
-double Geodesic::edge_length(int e) const { return dist(vertex(e), vertex(e + 1)); }
+double Geodesic::edge_length(int e) const { return distance_between(vertex(e), vertex(e + 1)); }
 
 Point2 Geodesic::edge_point(int e, double t) const {
   const Point2 &a = vertex(e), &b = vertex(e + 1);
@@ -185,7 +181,7 @@ void Geodesic::build_reflex_graph() {
     rr_[i * r + i] = 0;
     for (size_t j = i + 1; j < r; ++j) {
       if (visible(corner_site(reflex_[i]), corner_site(reflex_[j]))) {
-        double d = dist(v_[reflex_[i]], v_[reflex_[j]]);
+        double d = distance_between(v_[reflex_[i]], v_[reflex_[j]]);
         rr_[i * r + j] = rr_[j * r + i] = d;
       }
     }
@@ -202,7 +198,7 @@ void Geodesic::build_edge_fields() {
     for (size_t i = 0; i < r; ++i) {
       const Point2& p = v_[reflex_[i]];
       Site f = edge_site(a, foot(a, p));
-      if (visible(corner_site(reflex_[i]), f)) init_[a * r + i] = dist(p, f.p);
+      if (visible(corner_site(reflex_[i]), f)) init_[a * r + i] = distance_between(p, f.p);
     }
     // Dense Dijkstra: the reflex graph is small and often dense.
     // Through data(): a convex polygon has no reflex corners (r = 0), and &g_[0] of an empty
@@ -237,7 +233,7 @@ void Geodesic::build_edge_fields() {
         for (int k = from; k <= from + 1; ++k) {
           const Point2& p = vertex(k);
           Site f = edge_site(to, foot(to, p));
-          double d = dist(p, f.p);
+          double d = distance_between(p, f.p);
           if (d < best && visible(corner_site(k), f)) best = d;
         }
       }
@@ -250,8 +246,8 @@ void Geodesic::build_edge_fields() {
 }
 
 double Geodesic::source_value(int a, const Source& s, const Point2& p) const {
-  if (s.kind == Source::point) return s.weight + dist(vertex(s.id), p);
-  return dist(p, edge_point(a, foot(a, p)));
+  if (s.kind == Source::point) return s.weight + distance_between(vertex(s.id), p);
+  return distance_between(p, edge_point(a, foot(a, p)));
 }
 
 Site Geodesic::source_site(int a, const Source& s, const Point2& p) const {
@@ -267,7 +263,7 @@ void Geodesic::distances_to(const Site& s, std::vector<double>& d, std::vector<S
   std::vector<double> leg(r);
   for (size_t i = 0; i < r; ++i) {
     vis[i] = visible(corner_site(reflex_[i]), s);
-    leg[i] = dist(v_[reflex_[i]], s.p);
+    leg[i] = distance_between(v_[reflex_[i]], s.p);
   }
   d.assign(n, kInfinity);
   src.assign(n, Source{});
@@ -282,7 +278,7 @@ void Geodesic::distances_to(const Site& s, std::vector<double>& d, std::vector<S
       }
     double t = foot(a, s.p);
     Site f = edge_site(a, t);
-    double direct = dist(f.p, s.p);
+    double direct = distance_between(f.p, s.p);
     if (direct < best && visible(f, s)) {
       best = direct;
       if (f.corner >= 0) bs = Source{Source::point, f.corner, 0.0};
@@ -318,7 +314,7 @@ Polyline Geodesic::path_to(int a, const Site& s) const {
   double best = kInfinity;
   int via = -1;  // index into reflex_, or -1: straight from e_a
   for (size_t i = 0; i < r; ++i) {
-    const double d = g[i] + dist(v_[reflex_[i]], s.p);
+    const double d = g[i] + distance_between(v_[reflex_[i]], s.p);
     if (d < best && visible(corner_site(reflex_[i]), s)) {
       best = d;
       via = static_cast<int>(i);
@@ -326,7 +322,7 @@ Polyline Geodesic::path_to(int a, const Site& s) const {
   }
   Site f = edge_site(a, foot(a, s.p));
   Polyline out;
-  if (dist(f.p, s.p) < best && visible(f, s)) {
+  if (distance_between(f.p, s.p) < best && visible(f, s)) {
     out.push_back(f.p);
   } else if (via >= 0) {
     if (g[via] == 0) out.push_back(v_[reflex_[via]]);
@@ -347,7 +343,7 @@ Site Geodesic::locate(const Point2& p) const {
     const double* bx = &box_[4 * e];
     if (p.x() < bx[0] - eps || p.x() > bx[2] + eps || p.y() < bx[1] - eps || p.y() > bx[3] + eps) continue;
     const Point2 q = edge_point(e, foot(e, p));
-    if (dist(p, q) > eps) continue;
+    if (distance_between(p, q) > eps) continue;
     if (found >= 0) return Site{p};  // on a bridge (or at a corner): no single owner
     found = e;
   }
@@ -362,7 +358,7 @@ Polyline Geodesic::path_between_points(const Site& s, const Site& t) const {
   std::vector<int> pred(r, -1);
   std::vector<char> done(r, 0);
   for (size_t i = 0; i < r; ++i)
-    if (visible(corner_site(reflex_[i]), s)) d[i] = dist(v_[reflex_[i]], s.p);
+    if (visible(corner_site(reflex_[i]), s)) d[i] = distance_between(v_[reflex_[i]], s.p);
   for (size_t it = 0; it < r; ++it) {
     size_t u = r;
     for (size_t i = 0; i < r; ++i)
@@ -380,7 +376,7 @@ Polyline Geodesic::path_between_points(const Site& s, const Site& t) const {
   int last = -1;
   double best = kInfinity;
   for (size_t i = 0; i < r; ++i) {
-    const double total = d[i] + dist(v_[reflex_[i]], t.p);
+    const double total = d[i] + distance_between(v_[reflex_[i]], t.p);
     if (total < best && visible(corner_site(reflex_[i]), t)) {
       best = total;
       last = static_cast<int>(i);
@@ -407,7 +403,7 @@ Polyline Geodesic::path_between(int a, int b) const {
     for (int k = from; k <= from + 1; ++k) {
       const Point2& p = vertex(k);
       Site f = edge_site(to, foot(to, p));
-      if (dist(p, f.p) <= target && visible(corner_site(k), f)) {
+      if (distance_between(p, f.p) <= target && visible(corner_site(k), f)) {
         Polyline out{p};
         if (f.p != p) out.push_back(f.p);
         if (side == 1) std::reverse(out.begin(), out.end());

@@ -15,10 +15,6 @@ double point_segment(const Point2& p, const Point2& a, const Point2& b) {
   return std::hypot(p.x() - a.x() - t * dx, p.y() - a.y() - t * dy);
 }
 
-Point2 lerp(const Point2& a, const Point2& b, double t) {
-  return Point2(a.x() + t * (b.x() - a.x()), a.y() + t * (b.y() - a.y()));
-}
-
 bool zero_length(const Polyline& l) {
   for (size_t i = 1; i < l.size(); ++i)
     if (l[i] != l[0]) return false;

@@ -12,12 +12,6 @@
 namespace gs::sweep {
 namespace {
 
-double dist(const Point2& a, const Point2& b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); }
-
-Point2 lerp(const Point2& a, const Point2& b, double t) {
-  return Point2(a.x() + t * (b.x() - a.x()), a.y() + t * (b.y() - a.y()));
-}
-
 Polyline reversed(Polyline l) {
   std::reverse(l.begin(), l.end());
   return l;
@@ -33,7 +27,7 @@ Polyline join(Polyline first, const Polyline& second_reversed) {
 // The point at arc length s along l.
 Point2 along(const Polyline& l, double s) {
   for (size_t i = 0; i + 1 < l.size(); ++i) {
-    const double len = dist(l[i], l[i + 1]);
+    const double len = distance_between(l[i], l[i + 1]);
     if (s <= len) return lerp(l[i], l[i + 1], len > 0 ? s / len : 0);
     s -= len;
   }
@@ -83,7 +77,7 @@ std::vector<std::vector<Polyline>> discretise(const Family& family, double delta
 
 double polyline_length(const Polyline& l) {
   double s = 0;
-  for (size_t i = 0; i + 1 < l.size(); ++i) s += dist(l[i], l[i + 1]);
+  for (size_t i = 0; i + 1 < l.size(); ++i) s += distance_between(l[i], l[i + 1]);
   return s;
 }
 
@@ -167,7 +161,7 @@ std::vector<SweepStep> sweep_motion(const CostModel& costs, const std::vector<Br
         const Point2 &u = start[i], &w = start[i + 1];
         for (int k = i == 0 ? 1 : 0; k <= (i + 2 == start.size() ? samples - 1 : samples); ++k) {
           const Point2 q = lerp(u, w, static_cast<double>(k) / samples);
-          const double d = dist(q, ps.p);
+          const double d = distance_between(q, ps.p);
           if (d < bd && geo.visible(geo.locate(q), ps)) {
             bd = d;
             best = q;

@@ -7,16 +7,6 @@
 
 namespace gs::testing {
 
-Terrain25D flat_terrain(int cols, int rows, double resolution, double height) {
-  Terrain25D t;
-  t.height = Grid<float>(cols, rows, static_cast<float>(height));
-  t.terrain = Grid<Terrain>(cols, rows, Terrain::free);
-  t.geo.origin_x = 0;
-  t.geo.origin_y = rows * resolution;
-  t.geo.resolution = resolution;
-  return t;
-}
-
 void raise_block(Terrain25D& terrain, double x0, double y0, double x1, double y1, double height) {
   for (int r = 0; r < terrain.height.rows; ++r)
     for (int c = 0; c < terrain.height.cols; ++c) {

@@ -7,12 +7,9 @@
 #include "core/formats.h"
 #include "core/mission.h"
 #include "core/raster.h"
+#include "testing/terrain_synthetic.h"  // flat_terrain
 
 namespace gs::testing {
-
-// A flat, all-free map of cols × rows cells at `height` metres. The origin is chosen so that world
-// (0, 0) is the south-west (bottom-left) corner: x ∈ [0, cols·res], y ∈ [0, rows·res].
-Terrain25D flat_terrain(int cols, int rows, double resolution, double height = 0.0);
 
 // Sets the height of every cell whose centre lies in [x0, x1] × [y0, y1] (world metres).
 void raise_block(Terrain25D& terrain, double x0, double y0, double x1, double y1, double height);

@@ -13,19 +13,19 @@
 namespace gs::testing {
 namespace {
 
-struct Dataset {
+struct RasterFile {
   GDALDatasetH handle = nullptr;
-  explicit Dataset(const std::string& path) {
+  explicit RasterFile(const std::string& path) {
     static std::once_flag once;
     std::call_once(once, [] { GDALAllRegister(); });
     handle = GDALOpen(path.c_str(), GA_ReadOnly);
     if (!handle) throw std::runtime_error("cannot open " + path);
   }
-  ~Dataset() {
+  ~RasterFile() {
     if (handle) GDALClose(handle);
   }
-  Dataset(const Dataset&) = delete;
-  Dataset& operator=(const Dataset&) = delete;
+  RasterFile(const RasterFile&) = delete;
+  RasterFile& operator=(const RasterFile&) = delete;
 
   std::vector<uint8_t> band(int index, int col0, int row0, int cols, int rows) const {
     GDALRasterBandH b = GDALGetRasterBand(handle, index);
@@ -43,8 +43,8 @@ struct Dataset {
 std::optional<Terrain25D> load_freiburg(int col0, int row0, int cols, int rows) {
   auto dir = freiburg_dir();
   if (dir.empty()) return std::nullopt;
-  Dataset elevation((dir / "elevation.tif").string());
-  Dataset mask((dir / "mask.tif").string());
+  RasterFile elevation((dir / "elevation.tif").string());
+  RasterFile mask((dir / "mask.tif").string());
   const int full_cols = GDALGetRasterXSize(elevation.handle);
   const int full_rows = GDALGetRasterYSize(elevation.handle);
   if (GDALGetRasterXSize(mask.handle) != full_cols || GDALGetRasterYSize(mask.handle) != full_rows)

@@ -6,7 +6,8 @@
 
 namespace gs::testing {
 
-// A flat, all-free terrain at `height`, origin (0, 0) at the top-left corner.
+// A flat, all-free terrain of cols × rows cells at `height` metres. World (0, 0) is the south-west
+// (bottom-left) corner: x ∈ [0, cols·res], y ∈ [0, rows·res].
 Terrain25D flat_terrain(int cols, int rows, double resolution = 0.15, float height = 0.0f);
 
 // Sets cells [c0, c1] × [r0, r1] (inclusive, clipped to the raster) to `height` and `kind`.

@@ -20,7 +20,7 @@ gs::Terrain25D open_field() {
   return t;
 }
 
-gs::Mission sensing() {
+gs::Mission short_range_sensing() {
   gs::Mission m;
   m.sensor_range = 2.0;
   return m;
@@ -54,7 +54,7 @@ TEST(Band, CellsWithinTheWidthThroughFreeSpaceOnly) {
 
 TEST(Band, CoverSeesTheWholeBand) {
   auto t = open_field();
-  gs::visibility::DetectionSets sets(t, sensing());
+  gs::visibility::DetectionSets sets(t, short_range_sensing());
   const auto cells = gs::cover::rasterize_line(middle_line(t), t.geo, 80, 80);
   gs::cover::LineCoverParameters with_band{0.25, 1.0};
   const auto poses = gs::cover::cover_line(sets, cells, with_band);
@@ -116,7 +116,7 @@ TEST(SweptByEnds, TheStripEachEndPassedAndNothingElse) {
 
 TEST(SweptByEnds, CoverSeesWhatTheEndsPassed) {
   const auto t = field_with_wall();
-  gs::visibility::DetectionSets sets(t, sensing());
+  gs::visibility::DetectionSets sets(t, short_range_sensing());
   const auto before = line_to_wall(t, 36), after = line_to_wall(t, 44);  // moved by 2 m
   const auto swept = gs::cover::swept_by_ends(after, cells_of(before), t, 4.0);
   ASSERT_FALSE(swept.empty());
@@ -177,7 +177,7 @@ gs::SweepPlan two_steps(const gs::Terrain25D& t, int first_row, int second_row) 
 // of the strip stays unseen.
 TEST(SweptByLine, CoverSweepSeesTheStripAtTheStepThatPassedIt) {
   const auto t = field_with_wall();
-  gs::visibility::DetectionSets sets(t, sensing());
+  gs::visibility::DetectionSets sets(t, short_range_sensing());
   const gs::SweepPlan plan = two_steps(t, 28, 40);
   gs::cover::CoverOptions options;
   options.line = gs::cover::LineCoverParameters{0.25, 0};  // margin: one cell
@@ -217,7 +217,7 @@ TEST(SweptByLine, CoverSweepSeesTheStripAtTheStepThatPassedIt) {
 // reach) are seen once each, at the last step whose lines pass closest; nothing is left unseen.
 TEST(UnseenCells, EveryCellOfEIsSeenOnceAtTheStepThatPassesClosest) {
   const auto t = field_with_wall();
-  gs::visibility::DetectionSets sets(t, sensing());
+  gs::visibility::DetectionSets sets(t, short_range_sensing());
   const gs::SweepPlan plan = two_steps(t, 28, 40);
   gs::cover::CoverOptions options;
   options.line = gs::cover::LineCoverParameters{0.25, 0};

@@ -20,8 +20,6 @@ using gs::Terrain;
 using gs::Terrain25D;
 using gs::cover::CoverOptions;
 
-gs::Mission sensing() { return gs::testing::freiburg_sensing(); }
-
 Point2 world(const Terrain25D& t, double col, double row) {
   return {t.geo.origin_x + col * t.geo.resolution, t.geo.origin_y - row * t.geo.resolution};
 }
@@ -188,7 +186,7 @@ TEST(RasterizeLine, RejectsLinesOutsideTheRaster) {
   plan.steps[3].lines.push_back({{world(t, 5, 5), world(t, 5, 31)}, 0});
   for (int threads : {1, 3}) {
     try {
-      gs::cover::cover_sweep(t, plan, sensing(), {threads});
+      gs::cover::cover_sweep(t, plan, gs::testing::freiburg_sensing(), {threads});
       FAIL() << "no error";
     } catch (const gs::Error& e) {
       EXPECT_NE(std::string(e.what()).find("sweep step 3, line 1"), std::string::npos) << e.what();
@@ -200,7 +198,7 @@ TEST(RasterizeLine, RejectsLinesOutsideTheRaster) {
 
 TEST(CoverLine, FlatLineNeedsAboutLengthOverTwoRanges) {
   Terrain25D t = gs::testing::flat_terrain(400, 20);
-  gs::visibility::DetectionSets sets(t, sensing());
+  gs::visibility::DetectionSets sets(t, gs::testing::freiburg_sensing());
   for (int length : {1, 10, 56, 57, 100, 300}) {
     auto cells = gs::cover::rasterize_line({world(t, 10.5, 10.5), world(t, 10.5 + length, 10.5)},
                                            t.geo, 400, 20);
@@ -217,11 +215,11 @@ TEST(CoverLine, FlatLineNeedsAboutLengthOverTwoRanges) {
 TEST(CoverLine, NonFreeCellsNeedNoCover) {
   Terrain25D t = gs::testing::flat_terrain(200, 20);
   gs::testing::paint_block(t, 0, 0, 199, 19, 0.0f, Terrain::wall);
-  gs::visibility::DetectionSets sets(t, sensing());
+  gs::visibility::DetectionSets sets(t, gs::testing::freiburg_sensing());
   auto cells = gs::cover::rasterize_line({world(t, 5.5, 5.5), world(t, 150.5, 5.5)}, t.geo, 200, 20);
   EXPECT_TRUE(gs::cover::cover_line(sets, cells).empty());
   gs::testing::paint_block(t, 100, 5, 100, 5, 0.0f, Terrain::free);  // one free cell
-  gs::visibility::DetectionSets sets2(t, sensing());
+  gs::visibility::DetectionSets sets2(t, gs::testing::freiburg_sensing());
   auto poses = gs::cover::cover_line(sets2, cells);
   ASSERT_EQ(poses.size(), 1u);
   EXPECT_TRUE(sets2.at(poses[0]).contains({100, 5}));
@@ -231,7 +229,7 @@ TEST(CoverLine, CellSeenOnlyFromAboveGetsAUavAboveIt) {
   // A one-cell pit 10 m deep: visible only from itself and its 8 neighbours.
   Terrain25D t = gs::testing::flat_terrain(200, 30);
   gs::testing::paint_block(t, 80, 15, 80, 15, -10.0f, Terrain::free);
-  gs::visibility::DetectionSets sets(t, sensing());
+  gs::visibility::DetectionSets sets(t, gs::testing::freiburg_sensing());
   EXPECT_FALSE(sets.at({78, 15}).contains({80, 15}));
   auto cells = gs::cover::rasterize_line({world(t, 20.5, 15.5), world(t, 180.5, 15.5)}, t.geo, 200, 30);
   auto poses = gs::cover::cover_line(sets, cells);
@@ -264,8 +262,8 @@ TEST(CoverLine, GroovedCorridorIsCovered) {
     plan.steps.push_back(step);
   }
   plan.steps.push_back({{{{world(t, 1.5, 20.5), world(t, 298.5, 20.5)}, 0}}, -1});
-  auto poses = gs::cover::cover_sweep(t, plan, sensing(), {2});
-  EXPECT_GT(expect_covered(t, plan, poses, sensing()), 1000u);
+  auto poses = gs::cover::cover_sweep(t, plan, gs::testing::freiburg_sensing(), {2});
+  EXPECT_GT(expect_covered(t, plan, poses, gs::testing::freiburg_sensing()), 1000u);
   // Along the corridor, the grooves need a UAV close above each one.
   EXPECT_GE(poses.steps.back().poses.size(), 5u);
 }
@@ -279,9 +277,9 @@ TEST(CoverSweep, RandomTerrainsEveryFreeLineCellIsSeen) {
     o.quantum = seed % 2 ? 0.05 : 0.0;
     Terrain25D t = gs::testing::random_terrain(seed, 160, 120, o);
     gs::SweepPlan plan = random_sweep(seed, t, 12);
-    auto poses = gs::cover::cover_sweep(t, plan, sensing(), {2});
+    auto poses = gs::cover::cover_sweep(t, plan, gs::testing::freiburg_sensing(), {2});
     SCOPED_TRACE("seed " + std::to_string(seed));
-    EXPECT_GT(expect_covered(t, plan, poses, sensing()), 100u);
+    EXPECT_GT(expect_covered(t, plan, poses, gs::testing::freiburg_sensing()), 100u);
   }
 }
 
@@ -289,8 +287,8 @@ TEST(CoverSweep, FreiburgCropEveryFreeLineCellIsSeen) {
   auto t = gs::testing::load_freiburg(150, 300, 200, 200);
   if (!t) GTEST_SKIP() << "Freiburg map not present";
   gs::SweepPlan plan = random_sweep(99, *t, 10);
-  auto poses = gs::cover::cover_sweep(*t, plan, sensing(), {});
-  EXPECT_GT(expect_covered(*t, plan, poses, sensing()), 100u);
+  auto poses = gs::cover::cover_sweep(*t, plan, gs::testing::freiburg_sensing(), {});
+  EXPECT_GT(expect_covered(*t, plan, poses, gs::testing::freiburg_sensing()), 100u);
 }
 
 TEST(CoverSweep, ParallelEqualsSingleThreaded) {
@@ -298,9 +296,9 @@ TEST(CoverSweep, ParallelEqualsSingleThreaded) {
   o.buildings = 20;
   Terrain25D t = gs::testing::random_terrain(31, 200, 150, o);
   gs::SweepPlan plan = random_sweep(31, t, 40);
-  auto one = gs::cover::cover_sweep(t, plan, sensing(), {1});
+  auto one = gs::cover::cover_sweep(t, plan, gs::testing::freiburg_sensing(), {1});
   EXPECT_GT(one.team_size, 1);
-  for (int threads : {2, 3, 7, 0}) EXPECT_TRUE(same(one, gs::cover::cover_sweep(t, plan, sensing(), {threads})))
+  for (int threads : {2, 3, 7, 0}) EXPECT_TRUE(same(one, gs::cover::cover_sweep(t, plan, gs::testing::freiburg_sensing(), {threads})))
       << threads << " threads";
 }
 
@@ -311,14 +309,14 @@ TEST(CoverSweep, PosesOfOneStepAreDistinctAndTeamSizeIsTheLargestStep) {
   plan.steps.push_back({{{a, 0}, {a, 0}}, 0});  // the same line twice
   plan.steps.push_back({{{{world(t, 10.5, 20.5), world(t, 40.5, 20.5)}, 0}}, 1});
   plan.steps.push_back({});                       // a step without lines
-  auto poses = gs::cover::cover_sweep(t, plan, sensing(), {});
+  auto poses = gs::cover::cover_sweep(t, plan, gs::testing::freiburg_sensing(), {});
   ASSERT_EQ(poses.steps.size(), 3u);
   EXPECT_EQ(poses.steps[0].poses.size(), 5u);  // 241 cells, 57 per pose
   for (const auto& p : poses.steps[0].poses) EXPECT_EQ(p.line, 0);
   EXPECT_EQ(poses.steps[1].poses.size(), 1u);
   EXPECT_TRUE(poses.steps[2].poses.empty());
   EXPECT_EQ(poses.team_size, 5);
-  expect_covered(t, plan, poses, sensing());
+  expect_covered(t, plan, poses, gs::testing::freiburg_sensing());
 }
 
 // A zero-length line (a half shrunk into a corner, cost 0) guards nothing: it must not cost a UAV
@@ -331,7 +329,7 @@ TEST(CoverSweep, ZeroLengthLinesGetNoPoseBesideARealLine) {
   plan.steps.push_back({{{{corner}, 0}}, -1});                        // the root alone
   plan.steps.push_back({{{real, 0.7}, {{corner, corner}, 0}}, 0});   // a real line and a point
   plan.steps.push_back({{{{corner}, 0}, {real, 0.7}}, 0});
-  auto poses = gs::cover::cover_sweep(t, plan, sensing(), {});
+  auto poses = gs::cover::cover_sweep(t, plan, gs::testing::freiburg_sensing(), {});
   ASSERT_EQ(poses.steps.size(), 3u);
   ASSERT_EQ(poses.steps[0].poses.size(), 1u);
   EXPECT_NEAR(poses.steps[0].poses[0].position.x, corner.x(), 1e-9);
@@ -340,20 +338,20 @@ TEST(CoverSweep, ZeroLengthLinesGetNoPoseBesideARealLine) {
   ASSERT_EQ(poses.steps[2].poses.size(), 1u);
   EXPECT_EQ(poses.steps[2].poses[0].line, 1);
   EXPECT_EQ(poses.team_size, 1);
-  expect_covered(t, plan, poses, sensing());
+  expect_covered(t, plan, poses, gs::testing::freiburg_sensing());
 }
 
 TEST(CoverageCounts, CountsEveryPoseOfEveryStep) {
   gs::testing::RandomTerrainOptions o;
   Terrain25D t = gs::testing::random_terrain(41, 150, 120, o);
   gs::SweepPlan plan = random_sweep(41, t, 8);
-  auto poses = gs::cover::cover_sweep(t, plan, sensing(), {});
-  auto counts = gs::cover::coverage_counts(t, poses, sensing());
+  auto poses = gs::cover::cover_sweep(t, plan, gs::testing::freiburg_sensing(), {});
+  auto counts = gs::cover::coverage_counts(t, poses, gs::testing::freiburg_sensing());
   ASSERT_EQ(counts.cols, 150);
   ASSERT_EQ(counts.rows, 120);
   gs::Grid<int> want(150, 120, 0);
   std::vector<Cell> ray;
-  const gs::Mission m = sensing();
+  const gs::Mission m = gs::testing::freiburg_sensing();
   for (const auto& step : poses.steps)
     for (const auto& p : step.poses) {
       Cell u = t.geo.cell_of(p.position.x, p.position.y);

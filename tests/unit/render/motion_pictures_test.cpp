@@ -24,11 +24,11 @@ namespace {
 using namespace gs::render;
 using gs::Cell;
 
-struct Fixture {
+struct MotionPictureFixture {
   gs::testing::RenderRoom room = gs::testing::render_room();
   gs::testing::RenderMission mission;
   Scene scene;
-  Fixture() {
+  MotionPictureFixture() {
     mission = gs::testing::column_sweep(room.terrain, scene.mission.sensor_range, scene.mission.flight_height, 6);
     scene.terrain = &room.terrain;
     scene.map_name = "room";
@@ -36,7 +36,7 @@ struct Fixture {
 };
 
 TEST(RenderTracks, FromPlanAndFlight) {
-  Fixture f;
+  MotionPictureFixture f;
   const Tracks plan = tracks_from_plan(f.mission.plan);
   ASSERT_EQ(plan.paths.size(), f.mission.plan.uavs.size());
   EXPECT_DOUBLE_EQ(plan.end, f.mission.plan.planned_mission_time);
@@ -56,7 +56,7 @@ TEST(RenderTracks, FromPlanAndFlight) {
 
 // Every cell of E whose pixel shows only the contamination tint agrees with an independent replay.
 TEST(RenderContamination, SnapshotsAgreeWithTheReplay) {
-  Fixture f;
+  MotionPictureFixture f;
   f.scene.flight = &f.mission.flight;
   const gs::visibility::DetectionSets sets(f.room.terrain, f.scene.mission);
   RenderOptions options;
@@ -108,7 +108,7 @@ TEST(RenderContamination, SnapshotsAgreeWithTheReplay) {
 }
 
 TEST(RenderAnimation, DecodesWithinBounds) {
-  Fixture f;
+  MotionPictureFixture f;
   f.scene.plan = &f.mission.plan;
   const gs::visibility::DetectionSets sets(f.room.terrain, f.scene.mission);
   RenderOptions options;
@@ -135,7 +135,7 @@ TEST(RenderAnimation, DecodesWithinBounds) {
 }
 
 TEST(RenderFiles, WritesEveryPictureFromFiles) {
-  Fixture f;
+  MotionPictureFixture f;
   const auto folder = gs::testing::binary_dir() / "test-render-output";
   std::filesystem::remove_all(folder);
   gs::testing::write_render_inputs(folder / "in", f.mission, &f.room);
@@ -205,7 +205,7 @@ TEST(RenderFiles, BundledCorridorWithASyntheticMission) {
 }
 
 TEST(RenderFiles, BadDataLeavesNoPartialOutput) {
-  Fixture f;
+  MotionPictureFixture f;
   gs::Plan plan = f.mission.plan;
   plan.uavs.front().waypoints.back().x = -50;  // off the map
   f.scene.plan = &plan;
@@ -216,7 +216,7 @@ TEST(RenderFiles, BadDataLeavesNoPartialOutput) {
 }
 
 TEST(RenderFiles, AnimationWithoutMotionIsAnError) {
-  Fixture f;
+  MotionPictureFixture f;
   const auto folder = gs::testing::binary_dir() / "test-render-nomotion";
   EXPECT_THROW(write_pictures(f.scene, {}, true, folder.string(), {}), gs::Error);
 }

@@ -16,12 +16,12 @@ using namespace gs::render;
 using gs::Cell;
 using gs::Point2;
 
-struct Fixture {
+struct SweepPictureFixture {
   gs::testing::RenderRoom room = gs::testing::render_room();
   gs::testing::RenderMission mission;
   Scene scene;
   static constexpr int kStride = 4;  // columns between sweep steps
-  Fixture() {
+  SweepPictureFixture() {
     mission = gs::testing::column_sweep(room.terrain, scene.mission.sensor_range, scene.mission.flight_height, kStride);
     scene.terrain = &room.terrain;
     scene.map_name = "room";
@@ -58,7 +58,7 @@ void expect_a_real_picture(const Picture& p, int max_side = 1200) {
 }
 
 TEST(RenderLayout, ViewInvertsTheGeoTransform) {
-  Fixture f;
+  SweepPictureFixture f;
   const Picture p = render_map(f.scene, {});
   const View& v = p.panels.front();
   // The pixel at a cell's centre maps back to that cell, for cells all over the raster.
@@ -105,7 +105,7 @@ TEST(RenderBaseMap, HillshadeLightsSlopesFacingNorthWest) {
 }
 
 TEST(RenderMap, DrawsClassesPolygonAndBridges) {
-  Fixture f;
+  SweepPictureFixture f;
   f.scene.simple = &f.room.simple;
   const Picture p = render_map(f.scene, {});
   expect_a_real_picture(p);
@@ -125,7 +125,7 @@ TEST(RenderMap, DrawsClassesPolygonAndBridges) {
 }
 
 TEST(RenderMap, DrawsPolygonRingsAndHoles) {
-  Fixture f;
+  SweepPictureFixture f;
   f.scene.polygon = &f.room.polygon;
   const Picture p = render_map(f.scene, {});
   const View& v = p.panels.front();
@@ -161,7 +161,7 @@ TEST(RenderMap, BundledCorridorMap) {
 }
 
 TEST(RenderPoses, MarkersAndFootprintsAtThePoses) {
-  Fixture f;
+  SweepPictureFixture f;
   f.scene.poses = &f.mission.poses;
   f.scene.sweep = &f.mission.sweep;
   const gs::visibility::DetectionSets sets(f.room.terrain, f.scene.mission);
@@ -198,7 +198,7 @@ TEST(RenderPoses, MarkersAndFootprintsAtThePoses) {
 }
 
 TEST(RenderTrajectories, WaypointsInTheirUavColour) {
-  Fixture f;
+  SweepPictureFixture f;
   f.scene.plan = &f.mission.plan;
   const Picture p = render_trajectories(f.scene, {});
   expect_a_real_picture(p);
@@ -224,7 +224,7 @@ TEST(RenderTrajectories, WaypointsInTheirUavColour) {
 }
 
 TEST(RenderTrajectories, FlownPathsWithoutAPlan) {
-  Fixture f;
+  SweepPictureFixture f;
   f.scene.flight = &f.mission.flight;
   const Picture p = render_trajectories(f.scene, {});
   expect_a_real_picture(p);
@@ -249,7 +249,7 @@ TEST(RenderTrajectories, FlownPathsWithoutAPlan) {
 }
 
 TEST(RenderSweep, LinesInTheStepColourAndClearedSpaceBehindThem) {
-  Fixture f;
+  SweepPictureFixture f;
   f.scene.sweep = &f.mission.sweep;
   f.scene.simple = &f.room.simple;
   const Picture p = render_sweep(f.scene, {});
@@ -268,7 +268,7 @@ TEST(RenderSweep, LinesInTheStepColourAndClearedSpaceBehindThem) {
 
   // West of the line, midway between two earlier lines: cleared. Far east: contaminated.
   const Cell line_cell = v.geo.cell_of(mid);
-  const Cell west{line_cell.col - 3 * Fixture::kStride - Fixture::kStride / 2, f.room.free_cell.row};
+  const Cell west{line_cell.col - 3 * SweepPictureFixture::kStride - SweepPictureFixture::kStride / 2, f.room.free_cell.row};
   const Cell east{f.room.terrain.height.cols - 5, f.room.free_cell.row};
   const auto faded = [&](Cell c) { return muted(base.at<Colour>(c.row, c.col), 0.4); };
   ASSERT_GT(west.col, 2);
