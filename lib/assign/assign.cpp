@@ -152,6 +152,35 @@ Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission&
         }
         left -= now.size();
       }
+      // Neighbours that would part: two barrier UAVs in different phases are, while the earlier
+      // one has moved and the later one waits, at the earlier one's new pose and the later one's
+      // old one. When that is farther than two footprints reach (2 (s_range − margin)) while both
+      // the poses before and the poses after are close enough to overlap, the barrier opens
+      // between them (Freiburg, step 594: 8.5 m between UAVs of range 4.2 m): the earlier one waits
+      // too, in the later one's phase, and flies in lockstep with it. Raising a phase may part
+      // another pair; repeated until none parts. A UAV must still leave after its far
+      // replacements: if raising phases would break that, the phases stay as they were.
+      const double reach = 2 * std::max(0.0, mission.sensor_range - mission.cover_margin);
+      const double overlap = 2 * mission.sensor_range;
+      std::vector<int> raised = phase;
+      bool changed = true;
+      for (size_t round = 0; changed && round < n; ++round) {
+        changed = false;
+        for (size_t i = 0; i < n; ++i)
+          for (size_t k = 0; k < n; ++k) {
+            if (raised[k] >= raised[i] || !flies_in_lockstep(plan.uavs[i].pose.back(), chosen[t][i]) ||
+                !flies_in_lockstep(plan.uavs[k].pose.back(), chosen[t][k]))
+              continue;
+            if (horizontal(where[i], where[k]) > overlap || horizontal(target[i], target[k]) > overlap) continue;
+            if (horizontal(target[k], where[i]) <= reach) continue;
+            raised[k] = raised[i];
+            changed = true;
+          }
+      }
+      bool ordered = !changed;
+      for (size_t i = 0; ordered && i < n; ++i)
+        for (size_t j : waits_for[i]) ordered = ordered && raised[j] < raised[i];
+      if (ordered) phase = raised;
     }
     const int phases = n == 0 ? 0 : *std::max_element(phase.begin(), phase.end()) + 1;
     for (size_t i = 0; i < n; ++i)

@@ -371,19 +371,28 @@ PoseSet cover_sweep(const visibility::DetectionSets& sets, const SweepPlan& swee
     }
   });
   // 3. What each line passed over since the step before and the step's poses leave unseen, except
-  // cells within the cover margin of the old line that its poses saw: the old line was the barrier,
-  // seen with that margin to spare, so what lies that close to it was clear and stays behind the
-  // moving line. Anything farther may lose its footprint before the line reaches it.
+  // cells within the cover margin of the old line that its poses saw with that margin to spare (a
+  // pose that drifted by the margin would still see them): the old line was the barrier, so what
+  // lies that close to it was clear and stays behind the moving line while the footprints move on.
+  // Anything farther, or seen only from nearly straight above, may lose its footprint during the
+  // transfer before the new line's poses arrive, and is recontaminated from ahead.
   if (options.swept_line > 0) {
     std::vector<std::vector<std::pair<Cell, size_t>>> extra(steps);
     const double full2 = full_reach2(sets);
     const double beside_old = std::max(options.line.margin, 1.5 * terrain.geo.resolution);
+    // The drift in whole cells, rounded down: never more than the margin.
+    const int drift = std::max(1, static_cast<int>(std::floor(options.line.margin / terrain.geo.resolution + 1e-9)));
     for_each_step(steps, threads, [&](size_t t) {
       if (t == 0) return;
       const std::vector<Cell> previous = cells_of_step(t - 1);
       auto seen_by = [&](const std::vector<Cell>& poses, const Cell& c) {
         for (const Cell& p : poses)
           if (sees_within(sets.at(p), full2, p, c)) return true;
+        return false;
+      };
+      auto seen_to_spare_by = [&](const std::vector<Cell>& poses, const Cell& c) {
+        for (const Cell& p : poses)
+          if (sees_within(sets.at(p), full2, p, c) && seen_despite_drift(sets, p, c, drift)) return true;
         return false;
       };
       for (size_t l = 0; l < lines[t].size(); ++l) {
@@ -395,7 +404,7 @@ PoseSet cover_sweep(const visibility::DetectionSets& sets, const SweepPlan& swee
         for (size_t k = 0; k < swept.size(); ++k) {
           const Cell& c = swept[k];
           if (!traversable(terrain.terrain[c]) || seen_by(chosen[t], c)) continue;
-          if (from_old[k] <= beside_old && seen_by(chosen[t - 1], c)) continue;
+          if (from_old[k] <= beside_old && seen_to_spare_by(chosen[t - 1], c)) continue;
           unseen.push_back(c);
         }
         std::vector<Cell> more;
@@ -470,6 +479,22 @@ Grid<uint16_t> coverage_counts(const Terrain25D& terrain, const PoseSet& poses,
                                const Mission& mission) {
   visibility::DetectionSets sets(terrain, mission);
   return coverage_counts(sets, poses);
+}
+
+bool seen_despite_drift(const visibility::DetectionSets& sets, const Cell& from, const Cell& c, int drift) {
+  const Terrain25D& terrain = sets.terrain();
+  const double reach2 = full_reach2(sets);
+  const int diagonal = static_cast<int>(std::lround(drift / std::sqrt(2.0)));
+  const int offsets[8][2] = {{drift, 0},         {-drift, 0},        {0, drift},          {0, -drift},
+                             {diagonal, diagonal}, {diagonal, -diagonal}, {-diagonal, diagonal}, {-diagonal, -diagonal}};
+  for (const auto& [dc, dr] : offsets) {
+    const Cell q{from.col + dc, from.row + dr};
+    if (!terrain.height.inside(q)) continue;
+    if (terrain.reachable.size() > 0 && !terrain.reachable[q]) continue;
+    const double ec = c.col - q.col, er = c.row - q.row;
+    if (ec * ec + er * er > reach2 || !visibility::detects(terrain, sets.sensor(), q, c)) return false;
+  }
+  return true;
 }
 
 }  // namespace gs::cover

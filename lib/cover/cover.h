@@ -30,14 +30,18 @@
 // its own. (3) Once every step has its poses: what each whole line passed over since the step
 // before (swept_by_line) and the step's poses leave unseen, again by greedy set cover at full
 // s_range, added to the step after the poses of parts 1 and 2; cells within the cover margin of the
-// old line that a pose of the step before saw are exempt. A cell the line passes between two steps
+// old line that a pose of the step before saw with the margin to spare (seen_despite_drift) are
+// exempt. A cell the line passes between two steps
 // was contaminated (or may be again: a footprint ahead of the line can lose it before the line
 // arrives); unseen once the line has passed, it stays contaminated behind the line, walled in by
 // footprints, and floods the cleared side as soon as they move on (Freiburg, step 32: a pocket
 // 3 m behind a line moving 1 m per step; step 111: a cell seen by the step before, lost during
 // the transfer). Cells that close to the old line were its barrier, seen with the margin to
 // spare, and stay behind the moving line: demanding them again costs a UAV at every corner of
-// the corridors, for nothing. (4) Every cell of E that no pose of any step sees then (cells no line
+// the corridors, for nothing. Not so a cell that the old pose saw only from nearly straight above
+// (a path under trees, a groove): it drops out of view as soon as that UAV moves off, before the
+// new line arrives, is recontaminated from ahead and floods the cleared side (Freiburg, step 467:
+// two such cells 0.4 m from the old line). (4) Every cell of E that no pose of any step sees then (cells no line
 // passes: between the simplified polygon's edge and the real wall, beside a bridge) is seen once,
 // at the last step whose lines pass closest to it (Euclidean distance to the line cells; ties
 // within half a cell go to the later step), by the same set cover. Cost: the unseen cells times
@@ -129,6 +133,14 @@ std::vector<LineCell> band_cells(const std::vector<LineCell>& cells, const Terra
 // `from_old`, when given, receives each returned cell's distance through E to `previous`.
 std::vector<Cell> swept_by_line(const std::vector<LineCell>& cells, const std::vector<Cell>& previous,
                                 const Terrain25D& terrain, double limit, std::vector<double>* from_old = nullptr);
+
+// Whether `c` stays in view of a UAV that drifts `drift` cells from `from` in any of the eight
+// grid directions (diagonals rounded to whole cells), each drifted cell within the full sensor
+// range of `c` and seeing it (visibility::detects). Drifted cells outside the raster or outside E
+// are skipped: no UAV holding a line goes there. On open ground a cell well inside the range
+// passes; a pit among taller cells, seen only from nearly overhead, fails. The drift the cover uses
+// is the cover margin, rounded down to whole cells (at least one).
+bool seen_despite_drift(const visibility::DetectionSets& sets, const Cell& from, const Cell& c, int drift);
 
 // What the ends of a line passed over since the previous step. Between two steps a line's end
 // slides along a wall by up to δ, and the strip of wall foot it passes is where no footprint

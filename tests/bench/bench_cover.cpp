@@ -99,7 +99,9 @@ int main() {
     // The pipeline's options (margin, line extension, what the line ends and whole lines pass
     // over) but for the pass over unseen cells, timed on its own below: these fronts leave the
     // map's top and bottom edges unswept, which no real sweep does.
-    cover::CoverOptions options = cover::with_mission({threads}, mission, t.geo.resolution);
+    cover::CoverOptions on_threads;
+    on_threads.threads = threads;
+    cover::CoverOptions options = cover::with_mission(on_threads, mission, t.geo.resolution);
     options.unseen_cells = false;
     PoseSet poses = cover::cover_sweep(sets, plan, options);
     double dt = seconds_since(t0), cpu = cpu_seconds() - c0;
@@ -122,7 +124,9 @@ int main() {
   {
     auto t0 = std::chrono::steady_clock::now();
     visibility::DetectionSets sets(t, mission);
-    PoseSet poses = cover::cover_sweep(sets, plan, cover::with_mission({hw}, mission, t.geo.resolution));
+    cover::CoverOptions on_threads;
+    on_threads.threads = hw;
+    PoseSet poses = cover::cover_sweep(sets, plan, cover::with_mission(on_threads, mission, t.geo.resolution));
     size_t total = 0;
     for (const auto& s : poses.steps) total += s.poses.size();
     std::printf("with the pass over unseen cells, %d thread(s): %.2f s wall, team size %d, %zu poses\n", hw,

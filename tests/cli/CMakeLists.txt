@@ -30,6 +30,14 @@ foreach(map corridor corridor-grooves town)
   set_tests_properties(pipeline_${map} PROPERTIES LABELS pipeline TIMEOUT 900 FIXTURES_SETUP pipeline_${map})
 endforeach()
 
+# The whole chain on Freiburg, the real map: outputs validated, the guarantee verified by replay of
+# the flight log. No golden files (the data is not bundled). Labelled full-size: the sanitizer run
+# of scripts/test leaves it out (it would take most of the CI's time there).
+add_test(NAME pipeline_freiburg
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/pipeline_test.sh ${PROJECT_SOURCE_DIR} ${GS_BIN}
+                 ${CMAKE_BINARY_DIR}/pipeline freiburg --no-golden)
+set_tests_properties(pipeline_freiburg PROPERTIES LABELS "pipeline;full-size" TIMEOUT 1800)
+
 # The 2.5D effect of the paper's Fig. 4 on the outputs the pipeline tests just made: with
 # identical parameters the grooves hide cells from the line's own poses, so corridor-grooves needs
 # more UAVs than corridor.

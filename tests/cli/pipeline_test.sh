@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# pipeline_test.sh SOURCE_DIR BIN_DIR WORK_DIR MAP: runs Makefile.pipeline on maps/MAP, validates
-# every JSON output against its schema, checks the verdict and compares with tests/golden/MAP.
+# pipeline_test.sh SOURCE_DIR BIN_DIR WORK_DIR MAP [--no-golden]: runs Makefile.pipeline on
+# maps/MAP, validates every JSON output against its schema, checks the verdict and compares with
+# tests/golden/MAP (not with --no-golden: Freiburg, whose data is not bundled, has no golden files).
 set -euo pipefail
-src=$1 bin=$2 work=$3 map=$4
+src=$1 bin=$2 work=$3 map=$4 golden=${5:-}
 out=$work/$map
 rm -rf "$out"
 mkdir -p "$work"
@@ -14,7 +15,9 @@ import json, sys
 v = json.load(open(sys.argv[1]))
 assert v["guarantee"], "guarantee not held"
 PY
-if [ -d "tests/golden/$map" ]; then
+if [ "$golden" = --no-golden ]; then
+  exit 0
+elif [ -d "tests/golden/$map" ]; then
   /usr/bin/python3 scripts/validate-json tests/golden/$map/*.json
   /usr/bin/python3 scripts/compare-golden "tests/golden/$map" "$out"
 else

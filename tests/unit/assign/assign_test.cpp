@@ -38,9 +38,11 @@ double best_step_time(const std::vector<Point3>& from, const std::vector<gs::Pos
 }
 
 // Everything a plan promises, checked against the poses it was made from. Adds to `late` how many
-// UAVs left a step late (phase > 0), so callers can tell that make before break was exercised.
+// UAVs left a step late (phase > 0) for a replacement and to `joined` how many waited with a
+// neighbour they would have parted from, so callers can tell that both rules were exercised.
 void check_invariants(const gs::PoseSet& poses, const gs::Plan& plan, const gs::Terrain25D& t,
-                      const gs::Mission& m, bool default_launch, size_t* late_count = nullptr) {
+                      const gs::Mission& m, bool default_launch, size_t* late_count = nullptr,
+                      size_t* joined_count = nullptr) {
   const size_t n = static_cast<size_t>(plan.team_size);
   const size_t steps = poses.steps.size();
   ASSERT_EQ(plan.uavs.size(), n);
@@ -48,7 +50,7 @@ void check_invariants(const gs::PoseSet& poses, const gs::Plan& plan, const gs::
   for (const auto& s : poses.steps) largest = std::max(largest, s.poses.size());
   EXPECT_EQ(n, largest);
   double start = 0, distance = 0;
-  size_t late = 0;
+  size_t late = 0, joined = 0;
   std::vector<Point3> at(n);
   for (size_t i = 0; i < n; ++i) {
     ASSERT_EQ(plan.uavs[i].waypoints.size(), steps);
@@ -109,10 +111,26 @@ void check_invariants(const gs::PoseSet& poses, const gs::Plan& plan, const gs::
     }
     // Make before break: a UAV that leaves its pose for one farther than half a sensor range
     // leaves after every UAV that comes from farther than a sensor range to take its place (a
-    // waypoint within half a sensor range of it); a UAV leaves late only for such a replacement.
+    // waypoint within half a sensor range of it); a UAV leaves late only for such a replacement,
+    // or with a neighbour it would part from. Neighbours (barrier UAVs whose poses before and
+    // after are within two sensor ranges) never part: while one of them has moved and the other
+    // waits, they are within 2 (s_range − margin).
     if (s > 0) {
       auto flat = [](const Point3& a, const Point3& b) { return std::hypot(a.x - b.x, a.y - b.y); };
       const double short_move = 0.5 * m.sensor_range, far_move = m.sensor_range;
+      const double reach = 2 * (m.sensor_range - m.cover_margin), overlap = 2 * m.sensor_range;
+      auto barrier = [&](size_t i) { return plan.uavs[i].pose[s - 1] >= 0 && plan.uavs[i].pose[s] >= 0; };
+      auto neighbours = [&](size_t i, size_t k) {
+        return barrier(i) && barrier(k) && flat(at[i], at[k]) <= overlap &&
+               flat(plan.uavs[i].waypoints[s], plan.uavs[k].waypoints[s]) <= overlap;
+      };
+      auto would_part = [&](size_t early, size_t later) {  // early has moved, later has not
+        return neighbours(early, later) && flat(plan.uavs[early].waypoints[s], at[later]) > reach;
+      };
+      for (size_t i = 0; i < n; ++i)
+        for (size_t k = 0; k < n; ++k)
+          if (plan.uavs[k].phase[s] < plan.uavs[i].phase[s])
+            EXPECT_FALSE(would_part(k, i)) << "step " << s << ": " << k << " moves before " << i << " and parts from it";
       for (size_t i = 0; i < n; ++i) {
         const auto& u = plan.uavs[i];
         bool waits = false;
@@ -124,7 +142,13 @@ void check_invariants(const gs::PoseSet& poses, const gs::Plan& plan, const gs::
               late += u.phase[s] > 0;
               EXPECT_GE(u.phase[s], plan.uavs[j].phase[s]) << "step " << s << ": " << i << " waits for " << j;
             }
-        if (!waits) EXPECT_EQ(u.phase[s], 0) << "step " << s << " uav " << i << " has nobody to wait for";
+        bool joins = false;
+        for (size_t k = 0; k < n; ++k)
+          joins = joins || (k != i && plan.uavs[k].phase[s] == u.phase[s] && would_part(i, k));
+        if (!waits && u.phase[s] > 0) {
+          EXPECT_TRUE(joins) << "step " << s << " uav " << i << " has nobody to wait for or with";
+          joined += joins;
+        }
       }
     }
     // Phase p departs when every lower phase has arrived.
@@ -146,19 +170,24 @@ void check_invariants(const gs::PoseSet& poses, const gs::Plan& plan, const gs::
   EXPECT_NEAR(plan.planned_mission_time, start, 1e-9);
   EXPECT_NEAR(plan.planned_total_distance, distance, 1e-9);
   if (late_count) *late_count += late;
+  if (joined_count) *joined_count += joined;
 }
 
 TEST(AssignPlan, InvariantsOnRandomPoseSets) {
   const auto terrain = gs::testing::flat_terrain(60, 60, 0.5);
   const auto m = test_mission();
-  size_t late = 0;
-  for (uint32_t seed = 1; seed <= 10; ++seed) {
-    const auto poses = gs::testing::random_pose_set(seed, 12, 6, 30.0, 6.0);
-    const auto plan = assign_plan(poses, terrain, m);
-    check_invariants(poses, plan, terrain, m, true, &late);
-    EXPECT_TRUE(plan.launch.empty());
-  }
+  size_t late = 0, joined = 0;
+  // Sparse sets (30 m square) make replacements from far; dense ones (12 m) put neighbours close
+  // enough that one moving early would part from one that waits.
+  for (const double extent : {30.0, 12.0})
+    for (uint32_t seed = 1; seed <= 10; ++seed) {
+      const auto poses = gs::testing::random_pose_set(seed, 12, 6, extent, 6.0);
+      const auto plan = assign_plan(poses, terrain, m);
+      check_invariants(poses, plan, terrain, m, true, &late, &joined);
+      EXPECT_TRUE(plan.launch.empty());
+    }
   EXPECT_GT(late, 0u) << "no UAV waited for a replacement: make before break went untested";
+  EXPECT_GT(joined, 0u) << "no UAV waited with a neighbour: the rule against parting went untested";
 }
 
 TEST(AssignPlan, EachStepMinimisesTotalTravelTime) {

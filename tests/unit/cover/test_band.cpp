@@ -248,6 +248,31 @@ TEST(UnseenCells, EveryCellOfEIsSeenOnceAtTheStepThatPassesClosest) {
     EXPECT_EQ(all.steps[1].poses[k].position, plain.steps[1].poses[k].position) << "the lines' own poses first";
 }
 
+// The exemption of part 3 asks that a cell beside the old line stay in view of a UAV that drifts
+// off its pose. On open ground it does; a pit in a 7 m canopy is seen from the cell beside it (no
+// cell between them) but not from two cells away (the canopy cell between hides it).
+TEST(SeenDespiteDrift, OpenGroundYesAPitSeenOnlyFromBesideItNo) {
+  auto t = open_field();
+  gs::testing::paint_block(t, 30, 30, 50, 50, 7.0f, Terrain::free);
+  gs::testing::paint_block(t, 40, 40, 40, 40, 0.0f, Terrain::free);
+  gs::visibility::DetectionSets sets(t, short_range_sensing());
+  const Cell pit{40, 40}, beside{40, 41};
+  ASSERT_TRUE(sets.at(beside).contains(pit));
+  ASSERT_FALSE(sets.at(Cell{40, 42}).contains(pit));
+  EXPECT_FALSE(gs::cover::seen_despite_drift(sets, beside, pit, 1));
+  EXPECT_TRUE(gs::cover::seen_despite_drift(sets, Cell{20, 22}, Cell{20, 20}, 1)) << "open ground";
+  EXPECT_TRUE(gs::cover::seen_despite_drift(sets, Cell{20, 22}, Cell{20, 20}, 3));
+  // Drifted beyond the range: 7 cells away, 2 more is past the 8-cell range.
+  ASSERT_TRUE(sets.at(Cell{20, 27}).contains(Cell{20, 20}));
+  EXPECT_FALSE(gs::cover::seen_despite_drift(sets, Cell{20, 27}, Cell{20, 20}, 2));
+  // Drifted cells outside the raster or outside E are skipped: at the raster's corner, with the
+  // cells above and left of it out of the raster, and E cut off below and right of it.
+  for (int r = 0; r < 80; ++r)
+    for (int c = 0; c < 80; ++c) t.reachable.at(c, r) = c <= 1 && r <= 1;
+  gs::visibility::DetectionSets corner(t, short_range_sensing());
+  EXPECT_TRUE(gs::cover::seen_despite_drift(corner, Cell{0, 0}, Cell{1, 1}, 2));
+}
+
 TEST(Extension, ContinuesIntoEUntilItsEdgeAndNoFurther) {
   auto t = open_field();
   // E ends 3 cells right of the line's end (column 62 and beyond are not in E).

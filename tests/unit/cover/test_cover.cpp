@@ -20,6 +20,12 @@ using gs::Terrain;
 using gs::Terrain25D;
 using gs::cover::CoverOptions;
 
+CoverOptions on_threads(int threads) {
+  CoverOptions options;
+  options.threads = threads;
+  return options;
+}
+
 Point2 world(const Terrain25D& t, double col, double row) {
   return {t.geo.origin_x + col * t.geo.resolution, t.geo.origin_y - row * t.geo.resolution};
 }
@@ -186,7 +192,7 @@ TEST(RasterizeLine, RejectsLinesOutsideTheRaster) {
   plan.steps[3].lines.push_back({{world(t, 5, 5), world(t, 5, 31)}, 0});
   for (int threads : {1, 3}) {
     try {
-      gs::cover::cover_sweep(t, plan, gs::testing::freiburg_sensing(), {threads});
+      gs::cover::cover_sweep(t, plan, gs::testing::freiburg_sensing(), on_threads(threads));
       FAIL() << "no error";
     } catch (const gs::Error& e) {
       EXPECT_NE(std::string(e.what()).find("sweep step 3, line 1"), std::string::npos) << e.what();
@@ -262,7 +268,7 @@ TEST(CoverLine, GroovedCorridorIsCovered) {
     plan.steps.push_back(step);
   }
   plan.steps.push_back({{{{world(t, 1.5, 20.5), world(t, 298.5, 20.5)}, 0}}, -1});
-  auto poses = gs::cover::cover_sweep(t, plan, gs::testing::freiburg_sensing(), {2});
+  auto poses = gs::cover::cover_sweep(t, plan, gs::testing::freiburg_sensing(), on_threads(2));
   EXPECT_GT(expect_covered(t, plan, poses, gs::testing::freiburg_sensing()), 1000u);
   // Along the corridor, the grooves need a UAV close above each one.
   EXPECT_GE(poses.steps.back().poses.size(), 5u);
@@ -277,7 +283,7 @@ TEST(CoverSweep, RandomTerrainsEveryFreeLineCellIsSeen) {
     o.quantum = seed % 2 ? 0.05 : 0.0;
     Terrain25D t = gs::testing::random_terrain(seed, 160, 120, o);
     gs::SweepPlan plan = random_sweep(seed, t, 12);
-    auto poses = gs::cover::cover_sweep(t, plan, gs::testing::freiburg_sensing(), {2});
+    auto poses = gs::cover::cover_sweep(t, plan, gs::testing::freiburg_sensing(), on_threads(2));
     SCOPED_TRACE("seed " + std::to_string(seed));
     EXPECT_GT(expect_covered(t, plan, poses, gs::testing::freiburg_sensing()), 100u);
   }
@@ -296,9 +302,9 @@ TEST(CoverSweep, ParallelEqualsSingleThreaded) {
   o.buildings = 20;
   Terrain25D t = gs::testing::random_terrain(31, 200, 150, o);
   gs::SweepPlan plan = random_sweep(31, t, 40);
-  auto one = gs::cover::cover_sweep(t, plan, gs::testing::freiburg_sensing(), {1});
+  auto one = gs::cover::cover_sweep(t, plan, gs::testing::freiburg_sensing(), on_threads(1));
   EXPECT_GT(one.team_size, 1);
-  for (int threads : {2, 3, 7, 0}) EXPECT_TRUE(same(one, gs::cover::cover_sweep(t, plan, gs::testing::freiburg_sensing(), {threads})))
+  for (int threads : {2, 3, 7, 0}) EXPECT_TRUE(same(one, gs::cover::cover_sweep(t, plan, gs::testing::freiburg_sensing(), on_threads(threads))))
       << threads << " threads";
 }
 
