@@ -32,21 +32,22 @@ Json verify_body(const VerifyReport& r) {
                            {"max", to_json(g.max)}});
   j["regions"] = regions;
   j["all_clear_time"] = r.all_clear_time ? Json(*r.all_clear_time) : Json(nullptr);
-  if (r.first_recontamination) {
-    const Recontamination& f = *r.first_recontamination;
-    j["first_recontamination"] = Json{{"t", f.t},
-                                      {"sample", f.sample},
-                                      {"cell", cell_json(f.cell)},
-                                      {"position", to_json(f.position)},
-                                      {"cells", f.cells},
-                                      {"kind", f.kind},
-                                      {"uavs", f.uavs},
-                                      {"left_by", f.left_by},
-                                      {"distance", f.distance},
-                                      {"cause", f.cause}};
-  } else {
-    j["first_recontamination"] = nullptr;
-  }
+  auto recontamination = [&](const std::optional<Recontamination>& event) {
+    if (!event) return Json(nullptr);
+    const Recontamination& f = *event;
+    return Json{{"t", f.t},
+                {"sample", f.sample},
+                {"cell", cell_json(f.cell)},
+                {"position", to_json(f.position)},
+                {"cells", f.cells},
+                {"kind", f.kind},
+                {"uavs", f.uavs},
+                {"left_by", f.left_by},
+                {"distance", f.distance},
+                {"cause", f.cause}};
+  };
+  j["first_recontamination"] = recontamination(r.first_recontamination);
+  j["lasting_recontamination"] = recontamination(r.lasting_recontamination);
   j["recontamination_events"] = r.recontamination_events;
   j["recontaminated_cells"] = r.recontaminated_cells;
   Json curve = Json::array();

@@ -122,6 +122,9 @@ VerifyReport verify_trajectories(const Terrain25D& terrain, const Mission& missi
   const double gap = options.gap_distance > 0 ? options.gap_distance : 2 * mission.sensor_range;
   VerifyReport report;
   report.source = "trajectories";
+  // Per cell, the last sample at which it turned contaminated again (kNever: not since t = 0).
+  constexpr uint32_t kNever = std::numeric_limits<uint32_t>::max();
+  std::vector<uint32_t> turned(terrain.height.size(), kNever);
   visibility::ReplayOptions ro;
   ro.threads = options.threads;
   ro.on_sample = [&](const visibility::ContaminationReplay& engine) {
@@ -129,6 +132,8 @@ VerifyReport verify_trajectories(const Terrain25D& terrain, const Mission& missi
       ++report.recontamination_events;
       report.recontaminated_cells += engine.newly_contaminated().size();
       if (!report.first_recontamination) report.first_recontamination = describe_recontamination(engine, gap);
+      const auto sample = static_cast<uint32_t>(engine.samples() - 1);
+      for (uint32_t k : engine.newly_contaminated()) turned[k] = sample;
     }
     if (!report.all_clear_time && engine.contaminated_cells() == 0) report.all_clear_time = engine.time();
     if (options.on_sample) options.on_sample(engine);
@@ -146,6 +151,22 @@ VerifyReport verify_trajectories(const Terrain25D& terrain, const Mission& missi
   if (report.regions.size() > options.max_regions) report.regions.resize(options.max_regions);
   report.cleared_fraction = subsample(r, options.max_fraction_points);
   report.detection_sets = sets.cached();
+  if (!report.guarantee) {
+    uint32_t lasting = kNever;
+    for (size_t k = 0; k < turned.size(); ++k)
+      if (r.final_contaminated.data[k]) lasting = std::min(lasting, turned[k]);
+    if (lasting != kNever) {
+      // Replayed again to describe that sample: the engine holds one sample's state at a time,
+      // and describing every recontamination on the way would cost more than a second pass.
+      visibility::ReplayOptions again;
+      again.threads = options.threads;
+      again.on_sample = [&](const visibility::ContaminationReplay& engine) {
+        if (engine.samples() - 1 == lasting) report.lasting_recontamination = describe_recontamination(engine, gap);
+      };
+      visibility::replay_contamination(sets, trajectories, again);
+      if (!report.lasting_recontamination) throw Error("verify: internal: the second replay differs from the first");
+    }
+  }
   return report;
 }
 
@@ -249,11 +270,17 @@ std::string failure_summary(const VerifyReport& r) {
   if (r.guarantee) return "guarantee held";
   char buf[512];
   std::string s = "guarantee violated: " + std::to_string(r.contaminated_cells) + " cells contaminated at the end";
+  const Recontamination* lasting = r.lasting_recontamination ? &*r.lasting_recontamination : nullptr;
   if (r.first_recontamination) {
     const Recontamination& f = *r.first_recontamination;
-    std::snprintf(buf, sizeof buf, "; first recontamination at t=%.1f s, cell (%d, %d), %s", f.t, f.cell.col,
-                  f.cell.row, f.cause.c_str());
+    std::snprintf(buf, sizeof buf, "; first recontamination at t=%.1f s, cell (%d, %d), %s%s", f.t, f.cell.col,
+                  f.cell.row, f.cause.c_str(), lasting && lasting->sample == f.sample ? " (and it stayed)" : "");
     s += buf;
+    if (lasting && lasting->sample != f.sample) {
+      std::snprintf(buf, sizeof buf, "; the contamination that stayed entered at t=%.1f s, cell (%d, %d), %s",
+                    lasting->t, lasting->cell.col, lasting->cell.row, lasting->cause.c_str());
+      s += buf;
+    }
   } else if (!r.regions.empty()) {
     const ContaminatedRegion& g = r.regions.front();
     std::snprintf(buf, sizeof buf,

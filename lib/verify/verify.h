@@ -75,6 +75,12 @@ struct VerifyReport {
   size_t region_count = 0;                  // all of them
   std::optional<double> all_clear_time;     // first sample with nothing contaminated
   std::optional<Recontamination> first_recontamination;
+  // When the guarantee fails: the earliest sample at which a cell became contaminated again and
+  // stayed so to the end: where the contamination that defeated the plan entered (the first
+  // recontamination is often harmless: a footprint ahead of the line that let go of cells the line
+  // has yet to reach). Unset when the guarantee holds or nothing that ends contaminated was ever
+  // clear.
+  std::optional<Recontamination> lasting_recontamination;
   size_t recontamination_events = 0;  // samples at which some clear cell became contaminated
   size_t recontaminated_cells = 0;    // summed over those samples
   std::vector<FractionPoint> cleared_fraction;

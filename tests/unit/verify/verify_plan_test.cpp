@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <limits>
 
 #include "core/error.h"
 #include "testing/verify_scenes.h"
@@ -54,6 +56,39 @@ void expect_sane(const VerifyReport& r, const Corridor& c) {
   EXPECT_EQ(r.uavs, c.sweep.uavs);
 }
 
+// The report's lasting recontamination against a count of our own over the samples the replay
+// hands to on_sample: per cell the last sample at which it turned contaminated, and the earliest
+// of those among the cells contaminated after the last sample. Returns the report.
+VerifyReport expect_lasting_recontamination(
+    const std::function<VerifyReport(const gs::verify::VerifyOptions&)>& verify) {
+  constexpr size_t kNever = std::numeric_limits<size_t>::max();
+  std::vector<size_t> turned;
+  std::vector<uint8_t> contaminated;
+  gs::verify::VerifyOptions options;
+  options.on_sample = [&](const gs::visibility::ContaminationReplay& e) {
+    if (turned.empty()) turned.assign(e.contaminated().data.size(), kNever);
+    for (uint32_t k : e.newly_contaminated()) turned[k] = e.samples() - 1;
+    contaminated = e.contaminated().data;
+  };
+  const VerifyReport r = verify(options);
+  size_t earliest = kNever;
+  for (size_t k = 0; k < turned.size(); ++k)
+    if (contaminated[k]) earliest = std::min(earliest, turned[k]);
+  if (earliest == kNever) {
+    EXPECT_FALSE(r.lasting_recontamination.has_value());
+    return r;
+  }
+  EXPECT_FALSE(r.guarantee);
+  EXPECT_TRUE(r.lasting_recontamination.has_value());
+  EXPECT_TRUE(r.first_recontamination.has_value());
+  if (r.lasting_recontamination && r.first_recontamination) {
+    EXPECT_EQ(r.lasting_recontamination->sample, earliest);
+    EXPECT_GE(r.lasting_recontamination->sample, r.first_recontamination->sample);
+    EXPECT_GE(r.lasting_recontamination->t, r.first_recontamination->t);
+  }
+  return r;
+}
+
 TEST(VerifyPlan, ClosedLineSweepingTheCorridorPasses) {
   Corridor c;
   const Plan plan = gs::testing::line_sweep_plan(c.sweep);
@@ -63,6 +98,7 @@ TEST(VerifyPlan, ClosedLineSweepingTheCorridorPasses) {
   EXPECT_EQ(r.source, "plan");
   EXPECT_EQ(r.contaminated_cells, 0u);
   EXPECT_FALSE(r.first_recontamination.has_value());
+  EXPECT_FALSE(r.lasting_recontamination.has_value());
   EXPECT_EQ(r.recontamination_events, 0u);
   ASSERT_TRUE(r.all_clear_time.has_value());
   EXPECT_GT(*r.all_clear_time, 0.9 * r.end_time);
@@ -87,8 +123,10 @@ TEST(VerifyPlan, GapInTheLineIsCaughtAndNamed) {
   Plan plan = gs::testing::line_sweep_plan(c.sweep);
   shift_y(plan, 1, -0.6);  // UAV 1 and UAV 2 move apart: 3.45 m between them, footprints 3 m
   shift_y(plan, 2, +0.6);
-  for (const VerifyReport& r : {gs::verify::verify_plan(c.terrain, c.mission, plan),
-                                gs::verify::verify_flight_log(c.terrain, c.mission, gs::testing::flight_log_of(plan, 10))}) {
+  const auto log = gs::testing::flight_log_of(plan, 10);
+  for (const VerifyReport& r :
+       {expect_lasting_recontamination([&](const auto& o) { return gs::verify::verify_plan(c.terrain, c.mission, plan, o); }),
+        expect_lasting_recontamination([&](const auto& o) { return gs::verify::verify_flight_log(c.terrain, c.mission, log, o); })}) {
     expect_sane(r, c);
     EXPECT_FALSE(r.guarantee);
     EXPECT_GT(r.contaminated_cells, 1000u);
@@ -125,10 +163,9 @@ TEST(VerifyPlan, UavRunningAheadOfTheLineIsCaught) {
   EXPECT_NE(std::find(f.uavs.begin(), f.uavs.end(), 2), f.uavs.end()) << f.cause;
 }
 
-TEST(VerifyPlan, UavLeavingBeforeTheOthersArriveIsCaughtInAFlight) {
-  // Trajectories: the line moves in sync at 0.5 m/s, but UAV 3 (next to the north wall) leaves for
-  // the far end at t = 20 s while the others still sweep.
-  Corridor c;
+// The corridor's line of 4 UAVs sweeping at 0.5 m/s, but UAV 3 (next to the north wall) leaves for
+// the far end at t = 20 s while the others still sweep.
+std::vector<Trajectory> line_that_uav_3_leaves_early() {
   std::vector<Trajectory> trs;
   for (int j = 0; j < 4; ++j) {
     const double y = 0.15 + (j + 0.5) * 9.0 / 4;
@@ -137,6 +174,14 @@ TEST(VerifyPlan, UavLeavingBeforeTheOthersArriveIsCaughtInAFlight) {
     else
       trs.push_back({{0, 0.5, y}, {58, 29.5, y}});
   }
+  return trs;
+}
+
+TEST(VerifyPlan, UavLeavingBeforeTheOthersArriveIsCaughtInAFlight) {
+  // Trajectories: the line moves in sync at 0.5 m/s, but UAV 3 (next to the north wall) leaves for
+  // the far end at t = 20 s while the others still sweep.
+  Corridor c;
+  std::vector<Trajectory> trs = line_that_uav_3_leaves_early();
   VerifyReport r = gs::verify::verify_trajectories(c.terrain, c.mission, trs);
   EXPECT_FALSE(r.guarantee);
   ASSERT_TRUE(r.first_recontamination.has_value());
@@ -147,6 +192,26 @@ TEST(VerifyPlan, UavLeavingBeforeTheOthersArriveIsCaughtInAFlight) {
   EXPECT_NE(std::find(f.left_by.begin(), f.left_by.end(), 3), f.left_by.end()) << f.cause;
   EXPECT_GT(f.position.y(), 5.775);  // between UAV 2's and UAV 3's lines of flight
   EXPECT_EQ(f.cause, "gap between UAV 2 and UAV 3");
+}
+
+// The first recontamination is harmless here: UAV 4 looks over the far, contaminated end of the
+// corridor and moves on, and what it cleared there is contaminated again at once. What defeats the
+// plan comes later, when UAV 3 leaves the line at t = 20 s; the report names that as the lasting
+// recontamination, and the summary names both.
+TEST(VerifyPlan, TheLastingRecontaminationIsTheOneThatStayed) {
+  Corridor c;
+  std::vector<Trajectory> trs = line_that_uav_3_leaves_early();
+  trs.push_back({{0, 25.0, 4.5}, {4, 27.0, 4.5}, {58, 27.0, 4.5}});
+  const VerifyReport r = expect_lasting_recontamination(
+      [&](const gs::verify::VerifyOptions& o) { return gs::verify::verify_trajectories(c.terrain, c.mission, trs, o); });
+  ASSERT_TRUE(r.first_recontamination.has_value());
+  ASSERT_TRUE(r.lasting_recontamination.has_value());
+  EXPECT_LT(r.first_recontamination->t, 4.0);
+  EXPECT_GT(r.lasting_recontamination->t, 20.0);
+  EXPECT_LT(r.lasting_recontamination->t, 23.0);
+  EXPECT_EQ(r.lasting_recontamination->cause, "gap between UAV 2 and UAV 3");
+  const std::string s = gs::verify::failure_summary(r);
+  EXPECT_NE(s.find("; the contamination that stayed entered at t=2"), std::string::npos) << s;
 }
 
 TEST(VerifyPlan, TooShortSweepLeavesTheEndContaminated) {
