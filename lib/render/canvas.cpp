@@ -317,7 +317,13 @@ void draw_marker(cv::Mat& image, const View& view, double x, double y, Marker ma
 void frame_panel(cv::Mat& image, const View& view, const std::string& caption) {
   const cv::Rect& r = view.rect;
   cv::rectangle(image, cv::Rect(r.x - 1, r.y - 1, r.width + 2, r.height + 2), scalar(colour::panel_frame), 1);
-  if (!caption.empty()) draw_text(image, caption, {view.rect.x, view.rect.y - 7}, 0.45, colour::text);
+  if (caption.empty()) return;
+  // Shrunk to the panel's width (down to a size still legible), so that neighbouring panels'
+  // captions do not run into each other.
+  constexpr double kSize = 0.45, kSmallest = 0.3;
+  const int width = text_width(caption, kSize);
+  const double size = width > r.width ? std::max(kSmallest, kSize * r.width / width) : kSize;
+  draw_text(image, caption, {view.rect.x, view.rect.y - 7}, size, colour::text);
 }
 
 void draw_text(cv::Mat& image, const std::string& text, cv::Point origin, double size, Colour colour,
