@@ -70,7 +70,7 @@ std::string render_animation(const Scene& scene, const RenderOptions& options, c
   legend.swatch(mix(muted(colour::ground_mid, 0.4), colour::cleared, 0.4), "clear");
   const size_t listed = std::min<size_t>(tracks.paths.size(), 8);
   for (size_t i = 0; i < listed; ++i)
-    legend.marker(Marker::disc, palette(tracks.uav[i]), "UAV " + std::to_string(tracks.uav[i] + 1));
+    legend.marker(Marker::disc, palette(tracks.uav[i]), "UAV " + std::to_string(tracks.uav[i]));
   if (tracks.paths.size() > listed) legend.note("... " + std::to_string(tracks.paths.size()) + " UAVs");
   legend.line(colour::muted_text, "last " + format_time(options.tail_seconds) + " of path");
   legend.line(palette(0), "seen now: D(p)");

@@ -57,7 +57,7 @@ Picture render_contamination(const Scene& scene, const RenderOptions& options, c
   legend.heading("UAVs");
   const size_t listed = std::min<size_t>(tracks.paths.size(), 8);
   for (size_t i = 0; i < listed; ++i)
-    legend.marker(Marker::disc, palette(tracks.uav[i]), "UAV " + std::to_string(tracks.uav[i] + 1));
+    legend.marker(Marker::disc, palette(tracks.uav[i]), "UAV " + std::to_string(tracks.uav[i]));
   if (tracks.paths.size() > listed) legend.note("... " + std::to_string(tracks.paths.size()) + " UAVs in all");
   legend.line(colour::muted_text, "path so far");
   legend.line(palette(0), "seen now: footprint D(p)");

@@ -74,7 +74,7 @@ Picture render_trajectories(const Scene& scene, const RenderOptions& options) {
   const size_t listed = std::min<size_t>(ends.paths.size(), 12);
   for (size_t i = 0; i < listed; ++i) {
     const double d = path_length(ends.paths[i]);
-    legend.line(palette(ends.uav[i]), "UAV " + std::to_string(ends.uav[i] + 1) + ": " + format_number(d, 4) + " m" +
+    legend.line(palette(ends.uav[i]), "UAV " + std::to_string(ends.uav[i]) + ": " + format_number(d, 4) + " m" +
                                           (flown ? " flown" : " planned"));
   }
   if (ends.paths.size() > listed) legend.note("... " + std::to_string(ends.paths.size()) + " UAVs in all");
