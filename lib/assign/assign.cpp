@@ -123,6 +123,8 @@ Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission&
       }
       transfer[i] = moves ? plan_transfer(where[i], target[i], terrain, limits) : Transfer{};
     }
+    for (size_t i = 0; i < n; ++i)
+      lockstep[i] = t > 0 && flies_in_lockstep(plan.uavs[i].pose.back(), chosen[t][i]);
     std::fill(phase.begin(), phase.end(), 0);
     if (t > 0) {
       std::vector<std::vector<size_t>> waits_for(n);
@@ -168,9 +170,7 @@ Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission&
         changed = false;
         for (size_t i = 0; i < n; ++i)
           for (size_t k = 0; k < n; ++k) {
-            if (raised[k] >= raised[i] || !flies_in_lockstep(plan.uavs[i].pose.back(), chosen[t][i]) ||
-                !flies_in_lockstep(plan.uavs[k].pose.back(), chosen[t][k]))
-              continue;
+            if (raised[k] >= raised[i] || !lockstep[i] || !lockstep[k]) continue;
             if (horizontal(where[i], where[k]) > overlap || horizontal(target[i], target[k]) > overlap) continue;
             if (horizontal(target[k], where[i]) <= reach) continue;
             raised[k] = raised[i];
@@ -183,8 +183,6 @@ Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission&
       if (ordered) phase = raised;
     }
     const int phases = n == 0 ? 0 : *std::max_element(phase.begin(), phase.end()) + 1;
-    for (size_t i = 0; i < n; ++i)
-      lockstep[i] = t > 0 && flies_in_lockstep(plan.uavs[i].pose.back(), chosen[t][i]);
     const std::vector<GroupTiming> timing = step_timings(transfer, phase, lockstep);
     std::vector<double> arrival(n, step_start);
     double departure = step_start, next_start = step_start;

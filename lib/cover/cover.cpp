@@ -380,7 +380,8 @@ PoseSet cover_sweep(const visibility::DetectionSets& sets, const SweepPlan& swee
     std::vector<std::vector<std::pair<Cell, size_t>>> extra(steps);
     const double full2 = full_reach2(sets);
     const double beside_old = std::max(options.line.margin, 1.5 * terrain.geo.resolution);
-    // The drift in whole cells, rounded down: never more than the margin.
+    // The drift in whole cells, rounded down so that it is no more than the margin along the axes
+    // (diagonal drifts are rounded to the nearest whole cell: at one cell, √2 cells).
     const int drift = std::max(1, static_cast<int>(std::floor(options.line.margin / terrain.geo.resolution + 1e-9)));
     for_each_step(steps, threads, [&](size_t t) {
       if (t == 0) return;

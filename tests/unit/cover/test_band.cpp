@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "cover/cover.h"
+#include "cover/distance.h"  // cells_of
 #include "testing/terrain_synthetic.h"
 
 namespace {
@@ -87,16 +88,10 @@ gs::Terrain25D field_with_wall() {
   return t;
 }
 
-std::vector<Cell> cells_of(const std::vector<gs::cover::LineCell>& line) {
-  std::vector<Cell> out;
-  for (const auto& lc : line) out.push_back(lc.cell);
-  return out;
-}
-
 TEST(SweptByEnds, TheStripEachEndPassedAndNothingElse) {
   const auto t = field_with_wall();
   const auto before = line_to_wall(t, 40), after = line_to_wall(t, 44);  // moved by 1 m
-  const auto swept = gs::cover::swept_by_ends(after, cells_of(before), t, 2.0);
+  const auto swept = gs::cover::swept_by_ends(after, gs::cover::cells_of(before), t, 2.0);
   auto has = [&](int c, int r) {
     return std::find(swept.begin(), swept.end(), Cell{c, r}) != swept.end();
   };
@@ -110,15 +105,15 @@ TEST(SweptByEnds, TheStripEachEndPassedAndNothingElse) {
         << c.col << "," << c.row << ": a thin lens at each end, not the strip along the whole line";
     for (const auto& lc : after) EXPECT_FALSE(lc.cell == c) << "not the line's own cells";
   }
-  EXPECT_TRUE(gs::cover::swept_by_ends(after, cells_of(after), t, 2.0).empty()) << "a line that did not move";
-  EXPECT_TRUE(gs::cover::swept_by_ends(after, cells_of(before), t, 0.5).empty()) << "ends beyond the limit";
+  EXPECT_TRUE(gs::cover::swept_by_ends(after, gs::cover::cells_of(after), t, 2.0).empty()) << "a line that did not move";
+  EXPECT_TRUE(gs::cover::swept_by_ends(after, gs::cover::cells_of(before), t, 0.5).empty()) << "ends beyond the limit";
 }
 
 TEST(SweptByEnds, CoverSeesWhatTheEndsPassed) {
   const auto t = field_with_wall();
   gs::visibility::DetectionSets sets(t, short_range_sensing());
   const auto before = line_to_wall(t, 36), after = line_to_wall(t, 44);  // moved by 2 m
-  const auto swept = gs::cover::swept_by_ends(after, cells_of(before), t, 4.0);
+  const auto swept = gs::cover::swept_by_ends(after, gs::cover::cells_of(before), t, 4.0);
   ASSERT_FALSE(swept.empty());
   const auto poses = gs::cover::cover_line(sets, after, gs::cover::LineCoverParameters{0.25, 0}, swept);
   const auto plain = gs::cover::cover_line(sets, after, gs::cover::LineCoverParameters{0.25, 0});
@@ -138,7 +133,7 @@ TEST(SweptByEnds, CoverSeesWhatTheEndsPassed) {
 TEST(SweptByLine, TheStripBetweenTheTwoPositionsAndNothingElse) {
   const auto t = field_with_wall();
   const auto before = line_to_wall(t, 40), after = line_to_wall(t, 44);  // moved by 1 m
-  const auto swept = gs::cover::swept_by_line(after, cells_of(before), t, 2.0);
+  const auto swept = gs::cover::swept_by_line(after, gs::cover::cells_of(before), t, 2.0);
   auto has = [&](int c, int r) { return std::find(swept.begin(), swept.end(), Cell{c, r}) != swept.end(); };
   for (int c = 21; c <= 59; ++c)
     for (int r = 41; r <= 43; ++r) EXPECT_TRUE(has(c, r)) << "between the lines: " << c << "," << r;
@@ -147,12 +142,12 @@ TEST(SweptByLine, TheStripBetweenTheTwoPositionsAndNothingElse) {
     EXPECT_TRUE(c.row >= 39 && c.row <= 45) << c.col << "," << c.row << ": nothing ahead of or behind the strip";
     for (const auto& lc : after) EXPECT_FALSE(lc.cell == c) << "not the line's own cells";
   }
-  EXPECT_TRUE(gs::cover::swept_by_line(after, cells_of(after), t, 2.0).empty()) << "a line that did not move";
-  EXPECT_TRUE(gs::cover::swept_by_line(after, cells_of(before), t, 0.5).empty()) << "a move beyond the limit";
+  EXPECT_TRUE(gs::cover::swept_by_line(after, gs::cover::cells_of(after), t, 2.0).empty()) << "a line that did not move";
+  EXPECT_TRUE(gs::cover::swept_by_line(after, gs::cover::cells_of(before), t, 0.5).empty()) << "a move beyond the limit";
   // A line that grew: its new part, far from the old line, swept nothing.
   const auto short_before = gs::cover::rasterize_line(
       {t.geo.cell_centre(20, 40), t.geo.cell_centre(35, 40)}, t.geo, 80, 80);
-  for (const Cell& c : gs::cover::swept_by_line(after, cells_of(short_before), t, 2.0))
+  for (const Cell& c : gs::cover::swept_by_line(after, gs::cover::cells_of(short_before), t, 2.0))
     EXPECT_LE(c.col, 35 + 8) << c.col << "," << c.row << ": beside the part that was there before";
 }
 
