@@ -4,6 +4,7 @@
 #include <set>
 
 #include "core/terrain.h"
+#include "render/canvas.h"
 #include "render/legend.h"
 #include "render/render.h"
 #include "testing/paths.h"
@@ -276,6 +277,24 @@ TEST(RenderSweep, LinesInTheStepColourAndClearedSpaceBehindThem) {
   EXPECT_EQ(at_cell(p, v, east), mix(faded(east), colour::contaminated, 0.22));
   // The first step has cleared nothing.
   EXPECT_EQ(at_cell(p, p.panels.front(), west), mix(faded(west), colour::contaminated, 0.22));
+}
+
+// A caption wider than its panel is drawn smaller, within the panel's width, so that captions of
+// neighbouring panels do not run into each other.
+TEST(FramePanel, CaptionShrinksToThePanelWidth) {
+  const std::string caption = "t = 1 h 52 min: 89.6% cleared";
+  const int width = text_width(caption, 0.36);
+  ASSERT_GT(text_width(caption, 0.45), width + 10) << "at the normal size it would run over";
+  View view;
+  view.rect = cv::Rect(10, 40, width, 50);
+  cv::Mat image(120, 400, CV_8UC3, cv::Scalar(255, 255, 255));
+  frame_panel(image, view, caption);
+  int drawn = 0, beyond = 0;
+  for (int y = 0; y < view.rect.y - 1; ++y)
+    for (int x = 0; x < image.cols; ++x)
+      if (image.at<Colour>(y, x) != Colour(255, 255, 255)) (x >= view.rect.x + width + 2 ? beyond : drawn)++;
+  EXPECT_GT(drawn, 50) << "the caption is drawn";
+  EXPECT_EQ(beyond, 0) << "and nothing of it beyond the panel's right edge";
 }
 
 }  // namespace
