@@ -23,10 +23,11 @@ gs_add_module(visibility DEPS gs_core)
 gs_add_module(polygonize DEPS gs_core)
 gs_add_module(simplify DEPS gs_core)
 gs_add_module(sweep DEPS gs_core)
+gs_add_module(certify DEPS gs_core gs_visibility)
 gs_add_module(cover DEPS gs_core gs_visibility)
-gs_add_module(assign DEPS gs_core)
+gs_add_module(assign DEPS gs_core gs_certify)
 gs_add_module(fly DEPS gs_core)
 gs_add_module(verify DEPS gs_core gs_visibility)
 gs_add_module(render DEPS gs_core gs_visibility)
-set(GS_ALL_MODULES gs_visibility gs_polygonize gs_simplify gs_sweep gs_cover gs_assign gs_fly gs_verify gs_render
+set(GS_ALL_MODULES gs_visibility gs_certify gs_polygonize gs_simplify gs_sweep gs_cover gs_assign gs_fly gs_verify gs_render
     PARENT_SCOPE)

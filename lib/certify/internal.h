@@ -1,0 +1,48 @@
+#pragma once
+// Helpers shared by the files of the certify module; not part of its interface.
+#include <algorithm>
+#include <atomic>
+#include <charconv>
+#include <cmath>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/geometry.h"
+
+namespace gs::certify::detail {
+
+inline double point_segment_distance(const Point2& p, const Point2& a, const Point2& b) {
+  const double dx = b.x() - a.x(), dy = b.y() - a.y();
+  const double len2 = dx * dx + dy * dy;
+  double s = len2 > 0 ? ((p.x() - a.x()) * dx + (p.y() - a.y()) * dy) / len2 : 0;
+  s = std::clamp(s, 0.0, 1.0);
+  return std::hypot(p.x() - (a.x() + s * dx), p.y() - (a.y() + s * dy));
+}
+
+// Runs f(0) .. f(count - 1) on `threads` threads (0: one per core).
+template <class F>
+void parallel_for(size_t count, int threads, F&& f) {
+  const size_t workers = std::min<size_t>(count, threads > 0 ? static_cast<size_t>(threads)
+                                                             : std::max(1u, std::thread::hardware_concurrency()));
+  if (workers <= 1) {
+    for (size_t i = 0; i < count; ++i) f(i);
+    return;
+  }
+  std::atomic<size_t> next{0};
+  std::vector<std::thread> pool;
+  for (size_t w = 0; w < workers; ++w)
+    pool.emplace_back([&] {
+      for (size_t i = next++; i < count; i = next++) f(i);
+    });
+  for (auto& t : pool) t.join();
+}
+
+// The shortest form that reads back to the same double, locale-free.
+inline std::string format_number(double v) {
+  char buf[32];
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return ec == std::errc() ? std::string(buf, end) : std::string("?");
+}
+
+}  // namespace gs::certify::detail
