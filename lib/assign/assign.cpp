@@ -1,10 +1,13 @@
 #include "assign/assign.h"
 
+#include <memory>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "core/error.h"
+#include "assign/certified_phases.h"
 #include "core/terrain.h"
 
 namespace gs::assign {
@@ -105,6 +108,20 @@ Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission&
   const double short_move = 0.5 * mission.sensor_range;
   const double far_move = mission.sensor_range;
   auto horizontal = [](const Point3& a, const Point3& b) { return std::hypot(a.x - b.x, a.y - b.y); };
+  std::unique_ptr<visibility::DetectionSets> sets;
+  std::unique_ptr<certify::Certifier> certifier;
+  PlanCertificate certificate;
+  auto horizontal_of = [](const std::vector<Point3>& ps) {
+    std::vector<Point2> out;
+    out.reserve(ps.size());
+    for (const Point3& p : ps) out.emplace_back(p.x, p.y);
+    return out;
+  };
+  if (options.certify) {
+    sets = std::make_unique<visibility::DetectionSets>(terrain, mission);
+    certifier = std::make_unique<certify::Certifier>(*sets, horizontal_of(where), options.certificate);
+    certificate.tolerance = options.certificate.tolerance;
+  }
   double step_start = 0;
   double distance = 0;
   std::vector<Point3> target(n);
@@ -182,6 +199,21 @@ Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission&
         for (size_t j : waits_for[i]) ordered = ordered && raised[j] < raised[i];
       if (ordered) phase = raised;
     }
+    if (certifier) {
+      const std::vector<Point2> from = horizontal_of(where), to = horizontal_of(target);
+      if (from != to) {
+        ++certificate.transitions;
+        PhaseRepair repair = certified_phases(*certifier, from, to, phase, static_cast<int>(t));
+        phase = repair.phases;
+        if (repair.failure) {
+          certificate.failed_steps.push_back(static_cast<int>(t));
+        } else {
+          ++certificate.certified;
+          certificate.repaired += repair.repaired;
+        }
+      }
+      certifier->advance(to);
+    }
     const int phases = n == 0 ? 0 : *std::max_element(phase.begin(), phase.end()) + 1;
     const std::vector<GroupTiming> timing = step_timings(transfer, phase, lockstep);
     std::vector<double> arrival(n, step_start);
@@ -206,6 +238,10 @@ Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission&
       u.phase.push_back(phase[i]);
     }
     step_start = next_start;
+  }
+  if (certifier) {
+    certificate.ideal_final_cells = certifier->ideal_cells();
+    plan.certificate = certificate;
   }
   plan.planned_mission_time = step_start;
   plan.planned_total_distance = distance;

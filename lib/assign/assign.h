@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "assign/hungarian.h"
+#include "certify/certificate.h"
 #include "core/formats.h"
 #include "core/mission.h"
 #include "core/motion.h"
@@ -18,6 +19,11 @@ struct AssignOptions {
   // explicit launch positions the first step is assigned like every other step and the positions
   // are recorded in Plan::launch.
   std::vector<Point3> launch;
+  // Certify every transition (docs/certificate.md) and split the departure phases of those that
+  // leak until they are certified (certified_phases.h); the result is in Plan::certificate. Needs
+  // the terrain's reachable free space E.
+  bool certify = true;
+  certify::CertifyOptions certificate;
 };
 
 // Travel times (seconds) from each position to each pose under the shared motion model
@@ -29,7 +35,9 @@ Eigen::MatrixXd travel_time_matrix(const std::vector<Point3>& from, const std::v
 // steps t and t+1 the UAVs are matched to P(t+1) by minimum total travel time (hungarian(), n × |P|
 // rectangular; a UAV left without a pose holds where it is and gets pose index -1). Execution is
 // synchronised: step t+1 starts when every UAV has reached its step-t waypoint, so the planned
-// arrival at step t+1 is that start plus the UAV's travel time. Throws gs::Error on an empty pose
+// arrival at step t+1 is that start plus the UAV's travel time. With options.certify each step's
+// departure phases are then checked by the transition certificate and split where it fails.
+// Throws gs::Error on an empty pose
 // set, a team_size that contradicts the steps, wrong launch count, or invalid motion limits.
 Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission& mission,
                  const AssignOptions& options = {});

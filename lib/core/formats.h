@@ -119,6 +119,18 @@ struct UavPlan {
 // is part of the barrier. UAVs that park or fly ahead to a later pose fly on their own.
 inline bool flies_in_lockstep(int pose_before, int pose_after) { return pose_before >= 0 && pose_after >= 0; }
 
+// What gs-assign proved of the plan (docs/certificate.md): of `transitions` steps entered by a
+// move, `certified` were certified for every timing the protocol admits with this tolerance, after
+// `repaired` of them had their departure phases split; `failed_steps` lists the others.
+struct PlanCertificate {
+  double tolerance = 0;  // metres
+  int transitions = 0;
+  int certified = 0;
+  int repaired = 0;
+  std::vector<int> failed_steps;
+  size_t ideal_final_cells = 0;  // cells the discrete plan leaves contaminated
+};
+
 struct Plan {
   int team_size = 0;
   std::vector<UavPlan> uavs;
@@ -127,6 +139,7 @@ struct Plan {
   std::vector<Point3> launch;
   double planned_mission_time = 0;  // seconds
   double planned_total_distance = 0;  // metres, all UAVs
+  std::optional<PlanCertificate> certificate;  // absent when gs-assign did not certify
 };
 
 // ---- gs-flight/1 (gs-fly) ---------------------------------------------------------------------
@@ -152,6 +165,9 @@ struct FlightSummary {
   std::vector<UavStatistics> uavs;
   double min_terrain_clearance = 0;  // metres
   double min_separation = 0;         // metres between any two UAVs
+  // Largest horizontal distance of a UAV from its reference segment (the protocol's tolerance,
+  // docs/certificate.md), metres.
+  double max_reference_deviation = 0;
 };
 
 }  // namespace gs

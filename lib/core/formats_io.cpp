@@ -238,11 +238,31 @@ Json plan_body(const Plan& p) {
     body["launch"] = launch;
   }
   body["uavs"] = uavs;
+  if (p.certificate) {
+    const PlanCertificate& c = *p.certificate;
+    body["certificate"] = {{"tolerance", c.tolerance},
+                           {"transitions", c.transitions},
+                           {"certified", c.certified},
+                           {"repaired", c.repaired},
+                           {"failed_steps", c.failed_steps},
+                           {"ideal_final_cells", c.ideal_final_cells}};
+  }
   return body;
 }
 
 Plan read_plan_body(const JsonView& root) {
   Plan p;
+  if (auto c = root.optional("certificate")) {
+    c->only_keys({"tolerance", "transitions", "certified", "repaired", "failed_steps", "ideal_final_cells"});
+    PlanCertificate pc;
+    pc.tolerance = (*c)["tolerance"].non_negative();
+    pc.transitions = static_cast<int>((*c)["transitions"].integer_in(0, 1 << 30));
+    pc.certified = static_cast<int>((*c)["certified"].integer_in(0, pc.transitions));
+    pc.repaired = static_cast<int>((*c)["repaired"].integer_in(0, pc.transitions));
+    pc.failed_steps = read_array<int>((*c)["failed_steps"], [](const JsonView& v) { return static_cast<int>(v.integer_in(0, 1 << 30)); });
+    pc.ideal_final_cells = static_cast<size_t>((*c)["ideal_final_cells"].integer_in(0, 1LL << 40));
+    p.certificate = pc;
+  }
   p.team_size = static_cast<int>(root["team_size"].integer_in(1, 1 << 20));
   p.planned_mission_time = root["planned_mission_time"].non_negative();
   p.planned_total_distance = root["planned_total_distance"].non_negative();
@@ -290,6 +310,7 @@ Json flight_body(const FlightSummary& f) {
           {"min_terrain_clearance", f.min_terrain_clearance},
           // One UAV has no one to keep apart from: null rather than infinity, which JSON lacks.
           {"min_separation", std::isfinite(f.min_separation) ? Json(f.min_separation) : Json(nullptr)},
+          {"max_reference_deviation", f.max_reference_deviation},
           {"uavs", uavs}};
 }
 
@@ -337,7 +358,8 @@ PoseSet read_poses_file(const std::string& path) {
 }
 Plan read_plan_file(const std::string& path) {
   return read_file_of_kind(path, "plan", [](const JsonView& r) {
-    r.only_keys({GS_ENVELOPE_KEYS, "team_size", "planned_mission_time", "planned_total_distance", "launch", "uavs", "stats"});
+    r.only_keys({GS_ENVELOPE_KEYS, "team_size", "planned_mission_time", "planned_total_distance", "launch", "uavs",
+                 "certificate", "stats"});
     return read_plan_body(r);
   });
 }

@@ -149,7 +149,9 @@ const std::vector<std::string>& stage_parameter_keys(const std::string& stage) {
       {"simplify", {"epsilon", "min_hole_area"}},
       {"sweep", {"sensor_range", "line_step"}},
       {"cover", {"flight_height", "sensor_range", "target_height", "epsilon", "cover_margin", "cover_band"}},
-      {"assign", {"max_speed", "max_acceleration", "clearance"}},
+      // gs-assign certifies each transition, so it sees as gs-verify does.
+      {"assign", {"flight_height", "sensor_range", "target_height", "max_speed", "max_acceleration", "clearance"}},
+      {"certify", {"flight_height", "sensor_range", "target_height"}},
       {"fly", {"max_speed", "max_acceleration", "clearance"}},
       {"verify", {"flight_height", "sensor_range", "target_height"}},
       {"render", {"flight_height", "sensor_range", "target_height"}},

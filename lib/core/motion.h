@@ -19,6 +19,14 @@
 
 namespace gs {
 
+// The execution protocol's tolerance (docs/certificate.md): every UAV keeps within this many
+// metres (horizontally) of its reference, the segment it flies or the waypoint it hovers at, and
+// a UAV has arrived only within it. gs-fly's arrival test uses it; gs-assign and gs-certify prove
+// the plan for every UAV position it allows. Below half a cell of the bundled maps and Freiburg
+// (0.075 m at 0.15 m), so a UAV that hovers over a cell centre stays in that cell; gs-fly's
+// tracking error stays below it (flight.json: max_reference_deviation).
+inline constexpr double kProtocolTolerance = 0.07;
+
 // Motion along a straight line of length `distance` from rest to rest with |v| ≤ max_speed and
 // |a| ≤ max_acceleration, accelerating and braking as hard as allowed (a triangle when the line is
 // too short to reach max_speed).

@@ -60,6 +60,12 @@ void validate(const Plan& plan, const FlyOptions& o) {
                             std::to_string(plan.uavs.size()) + " UAVs");
 }
 
+double horizontal_distance_to_segment(double x, double y, const Point3& a, const Point3& b) {
+  const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+  const double s = len2 > 0 ? std::clamp(((x - a.x) * dx + (y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+  return std::hypot(x - (a.x + s * dx), y - (a.y + s * dy));
+}
+
 struct Uav {
   QuadState state;
   Transfer transfer;
@@ -99,6 +105,7 @@ FlightResult fly_plan(const Plan& plan, const Terrain25D& terrain, const Mission
   result.samples.reserve(n * 1024);
   double min_clearance = std::numeric_limits<double>::infinity();
   double min_separation = std::numeric_limits<double>::infinity();  // squared until the end
+  double max_deviation = 0;
 
   std::vector<Uav> uavs(n);
   std::vector<Eigen::Vector3d> positions(n);  // compact copy for the separation check
@@ -206,6 +213,9 @@ FlightResult fly_plan(const Plan& plan, const Terrain25D& terrain, const Mission
         const Eigen::Vector3d& p = uavs[i].state.position;
         positions[i] = p;
         clearance = std::min(clearance, p.z() - terrain_height_at(terrain, p.x(), p.y()));
+        // The protocol's tolerance is horizontal distance to the reference segment.
+        const Transfer& tr = uavs[i].transfer;
+        max_deviation = std::max(max_deviation, horizontal_distance_to_segment(p.x(), p.y(), tr.from, tr.to));
       }
       for (size_t i = 0; i < n; ++i)
         for (size_t j = i + 1; j < n; ++j)
@@ -262,6 +272,7 @@ FlightResult fly_plan(const Plan& plan, const Terrain25D& terrain, const Mission
   }
   summary.min_terrain_clearance = min_clearance;
   summary.min_separation = std::sqrt(min_separation);
+  summary.max_reference_deviation = max_deviation;
   if (result.physics_steps == 0) result.min_rotor_thrust = result.max_rotor_thrust = 0;
   return result;
 }

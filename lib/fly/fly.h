@@ -7,6 +7,7 @@
 
 #include "core/formats.h"
 #include "core/mission.h"
+#include "core/motion.h"
 #include "core/raster.h"
 #include "fly/quadrotor.h"
 
@@ -15,7 +16,7 @@ namespace gs::fly {
 struct FlyOptions {
   double physics_rate = 400;        // Hz, fixed integration and control step; ≥ 200
   double log_rate = 10;             // Hz; physics_rate must be an integer multiple of it
-  double position_tolerance = 0.3;  // m: a waypoint is reached within this distance...
+  double position_tolerance = kProtocolTolerance;  // m: a waypoint is reached within this distance...
   double speed_tolerance = 0.3;     // m/s: ...and below this speed
   QuadrotorParams quad;
   // Failure limits: a step fails (gs::Error) when it takes longer than

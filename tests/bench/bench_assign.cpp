@@ -54,6 +54,7 @@ int main() {
   const auto poses = gs::testing::random_pose_set(7, 2000, 12, 90.0, 6.0);
   gs::Mission mission;
   gs::assign::AssignOptions options;
+  options.certify = false;  // the assignment alone; bench_certify measures the certificate
   gs::Plan plan;
   const double c0 = cpu_now();
   plan = gs::assign::assign_plan(poses, terrain, mission, options);

@@ -1,7 +1,7 @@
 # Command-line, schema, golden and end-to-end tests. They run the built tools as a user would.
 find_program(DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 set(GS_BIN ${CMAKE_BINARY_DIR}/bin)
-set(GS_TOOLS gs-polygonize gs-simplify gs-sweep gs-cover gs-assign gs-fly gs-verify gs-render gs-params)
+set(GS_TOOLS gs-polygonize gs-simplify gs-sweep gs-cover gs-assign gs-certify gs-fly gs-verify gs-render gs-params)
 
 add_test(NAME cli_bad_inputs
          COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_cases.py ${GS_BIN}
@@ -28,6 +28,15 @@ foreach(map corridor corridor-grooves town)
            COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/pipeline_test.sh ${PROJECT_SOURCE_DIR} ${GS_BIN}
                    ${CMAKE_BINARY_DIR}/pipeline ${map})
   set_tests_properties(pipeline_${map} PROPERTIES LABELS pipeline TIMEOUT 900 FIXTURES_SETUP pipeline_${map})
+endforeach()
+
+# The same plans flown at other speeds and accelerations: each flight verified, and the protocol's
+# tolerance kept (a certified plan holds whatever the timing; docs/certificate.md).
+foreach(map corridor corridor-grooves town)
+  add_test(NAME variants_${map}
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/variants_test.sh ${PROJECT_SOURCE_DIR} ${GS_BIN}
+                   ${CMAKE_BINARY_DIR}/pipeline ${CMAKE_BINARY_DIR}/variants ${map})
+  set_tests_properties(variants_${map} PROPERTIES LABELS pipeline TIMEOUT 1200 FIXTURES_REQUIRED pipeline_${map})
 endforeach()
 
 # The whole chain on Freiburg, the real map: outputs validated, the guarantee verified by replay of

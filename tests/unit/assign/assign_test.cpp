@@ -14,6 +14,15 @@ namespace {
 using gs::Point3;
 using gs::assign::assign_plan;
 
+// These tests check the travel-time assignment and the heuristic departure phases on random pose
+// sets that sweep nothing; the certificate that may split those phases is tested on sweeps
+// (certified_phases_test.cpp, the pipeline tests).
+gs::assign::AssignOptions uncertified() {
+  gs::assign::AssignOptions o;
+  o.certify = false;
+  return o;
+}
+
 gs::Mission test_mission() {
   gs::Mission m;
   m.max_speed = 1.5;
@@ -182,7 +191,7 @@ TEST(AssignPlan, InvariantsOnRandomPoseSets) {
   for (const double extent : {30.0, 12.0})
     for (uint32_t seed = 1; seed <= 10; ++seed) {
       const auto poses = gs::testing::random_pose_set(seed, 12, 6, extent, 6.0);
-      const auto plan = assign_plan(poses, terrain, m);
+      const auto plan = assign_plan(poses, terrain, m, uncertified());
       check_invariants(poses, plan, terrain, m, true, &late, &joined);
       EXPECT_TRUE(plan.launch.empty());
     }
@@ -196,7 +205,7 @@ TEST(AssignPlan, EachStepMinimisesTotalTravelTime) {
   const auto m = test_mission();
   for (uint32_t seed = 11; seed <= 16; ++seed) {
     const auto poses = gs::testing::random_pose_set(seed, 8, 6, 30.0, 6.0);
-    const auto plan = assign_plan(poses, terrain, m);
+    const auto plan = assign_plan(poses, terrain, m, uncertified());
     // The matrix is built from where each UAV last held a pose (idle UAVs fly ahead later).
     std::vector<Point3> held;
     for (const auto& u : plan.uavs) held.push_back(u.waypoints[0]);
@@ -221,7 +230,7 @@ TEST(AssignPlan, DefaultLaunchIsTheFirstStep) {
   poses.steps[2].poses = {{Point3{20, 8, 6}, 0}};
   poses.team_size = 3;
   const auto terrain = gs::testing::flat_terrain(60, 60, 0.5);
-  const auto plan = assign_plan(poses, terrain, test_mission());
+  const auto plan = assign_plan(poses, terrain, test_mission(), uncertified());
   check_invariants(poses, plan, terrain, test_mission(), true);
   ASSERT_EQ(plan.team_size, 3);
   EXPECT_EQ(plan.uavs[0].pose[0], 0);
@@ -252,7 +261,7 @@ TEST(AssignPlan, DefaultLaunchIsTheFirstStep) {
 TEST(AssignPlan, ExplicitLaunchIsRecordedAndAssigned) {
   auto poses = gs::testing::random_pose_set(5, 6, 4, 20.0, 6.0);
   const auto terrain = gs::testing::flat_terrain(60, 60, 0.5);
-  gs::assign::AssignOptions opt;
+  gs::assign::AssignOptions opt = uncertified();
   opt.launch = {Point3{0, 0, 6}, Point3{1, 0, 6}, Point3{2, 0, 6}, Point3{3, 0, 6}};
   const auto plan = assign_plan(poses, terrain, test_mission(), opt);
   EXPECT_EQ(plan.launch, opt.launch);
@@ -269,7 +278,7 @@ TEST(AssignPlan, PrefersTheUavThatNeedNotClimb) {
   poses.steps.resize(2);
   poses.steps[0].poses = {{Point3{10, 5, 6}, 0}, {Point3{23, 5, 6}, 0}};
   poses.steps[1].poses = {{Point3{33, 5, 6}, 0}};
-  const auto plan = assign_plan(poses, terrain, test_mission());
+  const auto plan = assign_plan(poses, terrain, test_mission(), uncertified());
   EXPECT_EQ(plan.uavs[1].pose[1], 0);
   EXPECT_EQ(plan.uavs[0].pose[1], -1);
 }
@@ -284,10 +293,10 @@ TEST(AssignPlan, IsDeterministicWithTies) {
   poses.steps[2].poses = {{Point3{10, 10, 6}, 0}, {Point3{10, 10, 6}, 0}};
   poses.steps[3].poses = poses.steps[1].poses;
   const auto terrain = gs::testing::flat_terrain(40, 40, 0.5);
-  const auto a = assign_plan(poses, terrain, test_mission());
+  const auto a = assign_plan(poses, terrain, test_mission(), uncertified());
   check_invariants(poses, a, terrain, test_mission(), true);
   for (int rep = 0; rep < 3; ++rep) {
-    const auto b = assign_plan(poses, terrain, test_mission());
+    const auto b = assign_plan(poses, terrain, test_mission(), uncertified());
     for (size_t i = 0; i < a.uavs.size(); ++i) {
       EXPECT_EQ(a.uavs[i].pose, b.uavs[i].pose);
       EXPECT_EQ(a.uavs[i].waypoints, b.uavs[i].waypoints);
@@ -303,28 +312,28 @@ TEST(AssignPlan, StepsWithoutPosesHold) {
   poses.steps[0].poses = {{Point3{4, 4, 6}, 0}, {Point3{6, 4, 6}, 0}};
   poses.steps[2].poses = {{Point3{4, 9, 6}, 0}};
   const auto terrain = gs::testing::flat_terrain(40, 40, 0.5);
-  const auto plan = assign_plan(poses, terrain, test_mission());
+  const auto plan = assign_plan(poses, terrain, test_mission(), uncertified());
   check_invariants(poses, plan, terrain, test_mission(), true);
   for (const auto& u : plan.uavs) EXPECT_EQ(u.pose[1], -1);
 }
 
 TEST(AssignPlan, RejectsBadInput) {
   const auto terrain = gs::testing::flat_terrain(10, 10, 1.0);
-  EXPECT_THROW(assign_plan(gs::PoseSet{}, terrain, test_mission()), gs::Error);
+  EXPECT_THROW(assign_plan(gs::PoseSet{}, terrain, test_mission(), uncertified()), gs::Error);
   gs::PoseSet empty_steps;
   empty_steps.steps.resize(2);
-  EXPECT_THROW(assign_plan(empty_steps, terrain, test_mission()), gs::Error);
+  EXPECT_THROW(assign_plan(empty_steps, terrain, test_mission(), uncertified()), gs::Error);
   auto poses = gs::testing::random_pose_set(1, 3, 3, 5.0, 6.0);
   poses.team_size = 5;
-  EXPECT_THROW(assign_plan(poses, terrain, test_mission()), gs::Error);
+  EXPECT_THROW(assign_plan(poses, terrain, test_mission(), uncertified()), gs::Error);
   poses.team_size = 3;
   auto m = test_mission();
   m.max_speed = 0;
-  EXPECT_THROW(assign_plan(poses, terrain, m), gs::Error);
+  EXPECT_THROW(assign_plan(poses, terrain, m, uncertified()), gs::Error);
   gs::PoseSet late;
   late.steps.resize(2);
   late.steps[1].poses = {{Point3{1, 1, 6}, 0}};
-  EXPECT_THROW(assign_plan(late, terrain, test_mission()), gs::Error);
+  EXPECT_THROW(assign_plan(late, terrain, test_mission(), uncertified()), gs::Error);
 }
 
 }  // namespace

@@ -1,0 +1,96 @@
+#include "assign/certified_phases.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace gs::assign {
+namespace {
+
+// Phases renumbered 0, 1, .. in the same order (an empty wave is no wave).
+std::vector<int> compact(std::vector<int> phases) {
+  std::vector<int> used = phases;
+  std::sort(used.begin(), used.end());
+  used.erase(std::unique(used.begin(), used.end()), used.end());
+  for (int& p : phases) p = static_cast<int>(std::lower_bound(used.begin(), used.end(), p) - used.begin());
+  return phases;
+}
+
+double distance_to_leg(const Point2& p, const Point2& a, const Point2& b) {
+  const double dx = b.x() - a.x(), dy = b.y() - a.y(), len2 = dx * dx + dy * dy;
+  const double s = len2 > 0 ? std::clamp(((p.x() - a.x()) * dx + (p.y() - a.y()) * dy) / len2, 0.0, 1.0) : 0.0;
+  return std::hypot(p.x() - (a.x() + s * dx), p.y() - (a.y() + s * dy));
+}
+
+// The splits of the wave that `f` names, as phase vectors (phases scaled by 2 first, so that a new
+// wave fits between two old ones; compact() renumbers).
+std::vector<std::vector<int>> splits(const std::vector<int>& phases, const certify::TransitionFailure& f,
+                                     const std::vector<Point2>& from, const std::vector<Point2>& to) {
+  const size_t n = phases.size();
+  std::vector<int> base(n);
+  for (size_t i = 0; i < n; ++i) base[i] = 2 * phases[i] + 1;
+  const int wave = 2 * f.wave + 1;
+  std::vector<size_t> movers;
+  for (size_t i = 0; i < n; ++i)
+    if (phases[i] == f.wave && from[i] != to[i]) movers.push_back(i);
+  std::vector<std::vector<int>> out;
+  if (movers.size() < 2) return out;
+  for (int u : f.uavs) {
+    std::vector<int> after = base, before = base;
+    after[static_cast<size_t>(u)] = wave + 1;   // alone, once the rest of its wave has arrived
+    before[static_cast<size_t>(u)] = wave - 1;  // alone, before the rest of its wave leaves
+    out.push_back(compact(after));
+    out.push_back(compact(before));
+  }
+  // One at a time, ordered by distance to the leak.
+  std::vector<size_t> order = movers;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    const double da = distance_to_leg(f.position, from[a], to[a]), db = distance_to_leg(f.position, from[b], to[b]);
+    return da != db ? da < db : a < b;
+  });
+  for (bool nearest_first : {true, false}) {
+    std::vector<int> seq(n);
+    for (size_t i = 0; i < n; ++i) seq[i] = base[i] * static_cast<int>(movers.size() + 1);
+    for (size_t k = 0; k < order.size(); ++k) {
+      const size_t rank = nearest_first ? k : order.size() - 1 - k;
+      seq[order[k]] = wave * static_cast<int>(movers.size() + 1) + static_cast<int>(rank) -
+                      static_cast<int>(movers.size() / 2);
+    }
+    out.push_back(compact(seq));
+  }
+  return out;
+}
+
+}  // namespace
+
+PhaseRepair certified_phases(certify::Certifier& certifier, const std::vector<Point2>& from,
+                             const std::vector<Point2>& to, std::vector<int> phases, int step, int rounds) {
+  PhaseRepair r;
+  r.phases = phases;
+  r.failure = certifier.check(to, phases, step);
+  std::vector<int> current = phases;
+  std::optional<certify::TransitionFailure> failure = r.failure;
+  for (int round = 0; round < rounds && failure; ++round) {
+    std::optional<std::vector<int>> best;
+    std::optional<certify::TransitionFailure> best_failure;
+    for (const std::vector<int>& candidate : splits(current, *failure, from, to)) {
+      std::optional<certify::TransitionFailure> g = certifier.check(to, candidate, step);
+      if (!g) {
+        r.phases = candidate;
+        r.failure.reset();
+        r.repaired = true;
+        return r;
+      }
+      if (!best_failure || g->cells < best_failure->cells) {
+        best = candidate;
+        best_failure = g;
+      }
+    }
+    if (!best || best_failure->cells >= failure->cells) break;
+    current = *best;
+    failure = best_failure;
+  }
+  return r;
+}
+
+}  // namespace gs::assign

@@ -1,0 +1,27 @@
+#pragma once
+// Departure phases that the transition certificate accepts (docs/certificate.md): gs-assign's
+// phases (make before break, neighbours that must not part) are a guess at a safe order; the
+// certificate decides. Where it finds a leak, the wave that leaks is split, guided by what the
+// failure names, until the transition is certified or the tries run out.
+#include <optional>
+#include <vector>
+
+#include "certify/certificate.h"
+
+namespace gs::assign {
+
+struct PhaseRepair {
+  std::vector<int> phases;                          // the phases to fly (the input when none certifies)
+  std::optional<certify::TransitionFailure> failure;  // of those phases; nullopt: certified
+  bool repaired = false;                            // certified with phases other than the input
+};
+
+// Tries `phases` for the transition of the UAVs from `from` to `to` (step `step`) and, when it
+// fails, splits the leaking wave: each UAV the failure names alone after the rest of its wave or
+// before it, or the whole wave one UAV at a time (nearest to the leak first, or last). The split
+// that certifies wins; otherwise the one with the fewest leaked cells is split further, at most
+// `rounds` times.
+PhaseRepair certified_phases(certify::Certifier& certifier, const std::vector<Point2>& from,
+                             const std::vector<Point2>& to, std::vector<int> phases, int step, int rounds = 6);
+
+}  // namespace gs::assign

@@ -1,0 +1,66 @@
+// certified_phases (lib/assign/certified_phases.h): a transition that leaks for some timing is
+// repaired by splitting its wave, and one that no order of departures can save is reported.
+#include <gtest/gtest.h>
+
+#include "assign/certified_phases.h"
+
+#include <memory>
+
+#include "testing/verify_scenes.h"
+#include "visibility/detection.h"
+
+namespace gs::assign {
+namespace {
+
+// Two UAVs hold a barrier across a corridor (x = 4) after sweeping it from the west end; a third
+// waits behind the barrier.
+struct Barrier {
+  Terrain25D terrain = testing::verify_corridor(120, 30, 0.15);
+  visibility::SensorModel sensor{2.0, 1.5, 0.2};
+};
+
+std::unique_ptr<certify::Certifier> swept_to_barrier(const visibility::DetectionSets& sets) {
+  // The sweep so far, certified step by step from the west end.
+  auto c = std::make_unique<certify::Certifier>(
+      sets, std::vector<Point2>{{0.3, 1.275}, {0.3, 3.525}, {0.6, 2.4}}, certify::CertifyOptions{});
+  for (double x = 0.6; x <= 4.0 + 1e-9; x += 0.3) {
+    const std::vector<Point2> to = {{x, 1.275}, {x, 3.525}, {0.6, 2.4}};
+    EXPECT_FALSE(c->check(to, {0, 0, 0})) << "x = " << x;
+    c->advance(to);
+  }
+  return c;
+}
+
+TEST(CertifiedPhases, ReplacementArrivesBeforeTheUavItReplacesLeaves) {
+  Barrier b;
+  visibility::DetectionSets sets(b.terrain, b.sensor);
+  auto certifier = swept_to_barrier(sets);
+  // UAV 1 leaves the barrier for the waiting place; UAV 2 takes its place. Leaving together,
+  // UAV 1 may be gone before UAV 2 arrives.
+  const std::vector<Point2> from = {{4.2, 1.275}, {4.2, 3.525}, {0.6, 2.4}};
+  certifier->check(from, {0, 0, 0});
+  certifier->advance(from);
+  const std::vector<Point2> to = {{4.2, 1.275}, {0.6, 2.4}, {4.2, 3.525}};
+  ASSERT_TRUE(certifier->check(to, {0, 0, 0}, 7));
+  const PhaseRepair r = certified_phases(*certifier, from, to, {0, 0, 0}, 7);
+  EXPECT_FALSE(r.failure);
+  EXPECT_TRUE(r.repaired);
+  EXPECT_LT(r.phases[2], r.phases[1]) << "the replacement must arrive first";
+}
+
+TEST(CertifiedPhases, ASwapThatNoOrderSavesIsReported) {
+  Barrier b;
+  visibility::DetectionSets sets(b.terrain, b.sensor);
+  auto certifier = swept_to_barrier(sets);
+  // The two barrier UAVs swap sides: whichever goes first, its side is open while it crosses.
+  const std::vector<Point2> from = {{4.0, 1.275}, {4.0, 3.525}, {0.6, 2.4}};
+  const std::vector<Point2> to = {{4.0, 3.525}, {4.0, 1.275}, {0.6, 2.4}};
+  const PhaseRepair r = certified_phases(*certifier, from, to, {0, 0, 0}, 9);
+  ASSERT_TRUE(r.failure);
+  EXPECT_EQ(r.failure->step, 9);
+  EXPECT_FALSE(r.repaired);
+  EXPECT_EQ(r.phases, (std::vector<int>{0, 0, 0}));
+}
+
+}  // namespace
+}  // namespace gs::assign
