@@ -1,5 +1,6 @@
 // Generates the bundled maps (maps/corridor, maps/corridor-grooves, maps/town) from a fixed seed:
 // running it again reproduces the committed files byte for byte. Usage: gs-make-maps OUTPUT_DIR
+// (--help: usage, exit 0; anything else starting with '-': exit 2)
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -144,12 +145,25 @@ std::string map_json(const std::string& name, const std::string& description, do
 
 }  // namespace
 
+constexpr const char* kUsage =
+    "usage: gs-make-maps OUTPUT_DIR\n"
+    "Writes the bundled maps corridor, corridor-grooves and town (map.json, mission.json and rasters)\n"
+    "into OUTPUT_DIR, the same bytes on every run (scripts/generate-maps: gs-make-maps maps).\n";
+
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::cerr << "usage: gs-make-maps OUTPUT_DIR\n";
+  const std::string arg = argc == 2 ? argv[1] : "";
+  if (arg == "-h" || arg == "--help") {
+    std::cout << kUsage;
+    return 0;
+  }
+  // Anything that looks like an option is a mistake, not a folder to fill with maps; a folder
+  // that really starts with '-' can be given as ./-name.
+  if (argc != 2 || arg.empty() || arg[0] == '-') {
+    std::cerr << "gs-make-maps: error: "
+              << (argc != 2 ? "expected one OUTPUT_DIR" : "unknown option " + arg) << " (see gs-make-maps --help)\n";
     return 2;
   }
-  const fs::path out = argv[1];
+  const fs::path out = arg;
   {
     std::mt19937 rng(20130506);
     corridor(false, rng).write(out / "corridor");
