@@ -11,6 +11,7 @@
 #include <new>
 
 #include "core/error.h"
+#include "core/number.h"
 #include "core/version.h"
 
 namespace gs {
@@ -42,20 +43,6 @@ Progress ToolContext::progress(const std::string& label, size_t total) const {
 }
 
 namespace {
-
-// 200, 0.5, 1e+300: integers in full, others in the shortest form that reads back.
-std::string shortest(double v) {
-  char buf[32];
-  if (v == std::floor(v) && std::fabs(v) < 1e15) {
-    std::snprintf(buf, sizeof buf, "%.0f", v);
-    return buf;
-  }
-  for (int precision = 1; precision <= 17; ++precision) {
-    std::snprintf(buf, sizeof buf, "%.*g", precision, v);
-    if (std::strtod(buf, nullptr) == v) break;
-  }
-  return buf;
-}
 
 CLI::Validator number_check(const std::string& name, const std::string& rule,
                             std::function<bool(double)> accept) {

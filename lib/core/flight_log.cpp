@@ -1,5 +1,6 @@
 #include "core/flight_log.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -7,6 +8,7 @@
 #include <map>
 
 #include "core/error.h"
+#include "core/input.h"
 
 namespace gs {
 namespace {
@@ -23,6 +25,36 @@ double parse_number(const std::string& field, const std::string& where, const ch
   if (r.ec != std::errc() || r.ptr != field.data() + field.size() || !std::isfinite(v))
     throw Error(where, std::string("column ") + column + ": \"" + field + "\" is not a finite number");
   return v;
+}
+
+constexpr const char* columns[] = {"t", "uav", "step", "x", "y", "z", "vx", "vy", "vz", "roll", "pitch", "yaw", "waiting"};
+
+std::vector<std::string> split_fields(const std::string& line) {
+  std::vector<std::string> fields;
+  size_t start = 0;
+  while (true) {
+    const size_t comma = line.find(',', start);
+    fields.push_back(line.substr(start, comma - start));
+    if (comma == std::string::npos) return fields;
+    start = comma + 1;
+  }
+}
+
+// What is wrong with a header that is not kFlightLogHeader, naming the columns at fault: a log
+// with one column dropped or renamed should not make the user compare thirteen names by eye.
+std::string header_problem(const std::string& line) {
+  const std::vector<std::string> found = split_fields(line);
+  std::string missing;
+  size_t n_missing = 0;
+  for (const char* c : columns)
+    if (std::find(found.begin(), found.end(), c) == found.end()) missing += (n_missing++ ? ", " : "") + std::string(c);
+  if (n_missing > 0) return "the header lacks column" + std::string(n_missing > 1 ? "s " : " ") + missing;
+  for (const std::string& f : found) {
+    if (std::find(std::begin(columns), std::end(columns), f) == std::end(columns))
+      return "unknown column \"" + f + "\" in the header";
+    if (std::count(found.begin(), found.end(), f) > 1) return "column " + f + " appears twice in the header";
+  }
+  return "columns out of order (expected the header " + std::string(kFlightLogHeader) + ")";
 }
 
 }  // namespace
@@ -44,11 +76,10 @@ std::string flight_log_csv(const std::vector<FlightSample>& samples) {
 }
 
 std::vector<FlightSample> parse_flight_log(std::istream& in, const std::string& name) {
-  static const char* columns[] = {"t", "uav", "step", "x", "y", "z", "vx", "vy", "vz", "roll", "pitch", "yaw", "waiting"};
   std::string line;
   if (!std::getline(in, line)) throw Error(name, "empty file (expected the header " + std::string(kFlightLogHeader) + ")");
   if (!line.empty() && line.back() == '\r') line.pop_back();
-  if (line != kFlightLogHeader) throw Error(name, "line 1: expected the header " + std::string(kFlightLogHeader));
+  if (line != kFlightLogHeader) throw Error(name, "line 1: " + header_problem(line));
   std::vector<FlightSample> samples;
   size_t number = 1, blank = 0;
   while (std::getline(in, line)) {
@@ -61,14 +92,7 @@ std::vector<FlightSample> parse_flight_log(std::istream& in, const std::string& 
     const std::string where = name + ": line " + std::to_string(number);
     // Blank lines may end a file, but one inside the data means rows were lost or merged.
     if (blank != 0) throw Error(name + ": line " + std::to_string(blank), "blank line inside the data");
-    std::vector<std::string> fields;
-    size_t start = 0;
-    while (true) {
-      size_t comma = line.find(',', start);
-      fields.push_back(line.substr(start, comma - start));
-      if (comma == std::string::npos) break;
-      start = comma + 1;
-    }
+    const std::vector<std::string> fields = split_fields(line);
     if (fields.size() != 13)
       throw Error(where, "expected 13 fields, found " + std::to_string(fields.size()));
     double v[13];
@@ -96,8 +120,7 @@ std::vector<FlightSample> parse_flight_log(std::istream& in, const std::string& 
 }
 
 std::vector<FlightSample> read_flight_log(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path, "cannot open file");
+  std::ifstream in = open_input_file(path);
   return parse_flight_log(in, path);
 }
 

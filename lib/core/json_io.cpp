@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/input.h"
 
 namespace gs {
 namespace {
@@ -114,8 +115,7 @@ Json parse_json(const std::string& text, const std::string& name) {
 }
 
 Json read_json_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path.string(), "cannot open file");
+  std::ifstream in = open_input_file(path);
   std::ostringstream buffer;
   buffer << in.rdbuf();
   return parse_json(buffer.str(), path.string());

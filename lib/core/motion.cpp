@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/number.h"
 
 namespace gs {
 
@@ -17,12 +18,12 @@ bool finite_positive(double v) { return std::isfinite(v) && v > 0; }
 
 TrapezoidProfile trapezoid(double distance, double max_speed, double max_acceleration) {
   if (!finite_positive(max_speed))
-    throw Error("motion", "max_speed must be positive and finite, got " + std::to_string(max_speed));
+    throw Error("motion", "max_speed must be positive and finite, got " + shortest(max_speed) + " m/s");
   if (!finite_positive(max_acceleration))
     throw Error("motion", "max_acceleration must be positive and finite, got " +
-                              std::to_string(max_acceleration));
+                              shortest(max_acceleration) + " m/s^2");
   if (!(std::isfinite(distance) && distance >= 0))
-    throw Error("motion", "distance must be finite and non-negative, got " + std::to_string(distance));
+    throw Error("motion", "distance must be finite and non-negative, got " + shortest(distance) + " m");
   TrapezoidProfile p;
   p.distance = distance;
   p.max_speed = max_speed;

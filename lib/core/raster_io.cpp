@@ -18,6 +18,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
+#include "core/input.h"
 #include "core/output.h"
 
 namespace gs {
@@ -53,9 +54,7 @@ void check_size(const std::string& path, long long cols, long long rows, size_t 
                           " cells (see --max-cells)");
 }
 
-void require_file(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw Error(path, "no such file");
-}
+void require_file(const std::string& path) { require_input_file(path, "no such file"); }
 
 // libpng reports a corrupt file on stderr by itself before OpenCV returns an empty image; the
 // user gets our one line instead, so stderr is closed for the duration of the decode.

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/input.h"
 
 namespace gs {
 namespace {
@@ -94,8 +95,7 @@ std::string sha256_hex(std::string_view bytes) {
 }
 
 std::string sha256_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path.string(), "cannot open file");
+  std::ifstream in = open_input_file(path);
   Sha256 h;
   std::vector<char> buffer(1 << 16);
   while (in) {

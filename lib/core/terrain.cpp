@@ -1,10 +1,10 @@
 #include "core/terrain.h"
 
 #include <cmath>
-#include <cstdio>
 
 #include "core/error.h"
 #include "core/map_io.h"
+#include "core/number.h"
 #include "core/raster_io.h"
 
 namespace gs {
@@ -59,13 +59,8 @@ void require_on_raster(const Terrain25D& terrain, const double x, const double y
   const double x0 = g.origin_x, x1 = g.origin_x + terrain.height.cols * g.resolution;
   const double y1 = g.origin_y, y0 = g.origin_y - terrain.height.rows * g.resolution;
   if (std::isfinite(x) && std::isfinite(y) && x >= x0 && x < x1 && y > y0 && y <= y1) return;
-  auto fmt = [](double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.10g", v);
-    return std::string(buf);
-  };
-  throw Error(what + " (" + fmt(x) + ", " + fmt(y) + ") lies outside the elevation raster, which spans x " +
-              fmt(x0) + " to " + fmt(x1) + ", y " + fmt(y0) + " to " + fmt(y1));
+  throw Error(what + " (" + shortest(x) + ", " + shortest(y) + ") lies outside the elevation raster, which spans x " +
+              shortest(x0) + " to " + shortest(x1) + ", y " + shortest(y0) + " to " + shortest(y1));
 }
 
 std::vector<InputRef> collect_inputs(const std::vector<std::string>& files, const LoadedMap* map,

@@ -11,6 +11,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "core/number.h"
 #include "polygonize/polygonize.h"
 
 namespace gs::polygonize {
@@ -221,7 +222,7 @@ PolygonWithHoles polygonize(const Grid<uint8_t>& free_space, const GeoTransform&
   st.regions = static_cast<size_t>(n_comp);
   if (best < 0)
     throw Error("the alpha shape of the free space is empty (free space too thin for alpha = " +
-                std::to_string(alpha_cells2) + ")");
+                shortest(alpha_cells2) + " cells^2)");
 
   Traced tr = trace(as, best);
   st.pinches_split = split_pinches(tr.rings, 0.2 / std::max(1.0, 2 * std::sqrt(alpha_cells2)));

@@ -23,6 +23,13 @@ namespace {
 
 std::string ring_name(size_t k) { return k == 0 ? "outer ring" : "hole " + std::to_string(k - 1); }
 
+// Exactly: every vertex on the line through the first two (they differ: checked before).
+bool all_collinear(const Ring& r) {
+  for (size_t i = 2; i < r.size(); ++i)
+    if (!CGAL::collinear(r[0], r[1], r[i])) return false;
+  return true;
+}
+
 }  // namespace
 
 void validate(const PolygonWithHoles& polygon) {
@@ -40,7 +47,9 @@ void validate(const PolygonWithHoles& polygon) {
         throw Error(ring_name(k) + ": vertices " + std::to_string(i) + " and " + std::to_string(j) +
                     " coincide");
     }
-    if (signed_area(r) == 0) throw Error(ring_name(k) + " has zero area");
+    // A ring of area zero is either flat (all vertices on one line) or crosses itself, like a
+    // symmetric bow tie: the edge test below names the crossing; flat ones are said here.
+    if (signed_area(r) == 0 && all_collinear(r)) throw Error(ring_name(k) + " has zero area");
   }
   // Every edge of every ring against every other.
   std::vector<Segment2> segs;
@@ -70,6 +79,9 @@ void validate(const PolygonWithHoles& polygon) {
       throw Error(ring_name(ka) + " and " + ring_name(kb) + " intersect (edges " +
                   std::to_string(ia) + " and " + std::to_string(ib) + ")");
   });
+  // Left: rings that cross nothing and still sum to zero in floating point.
+  for (size_t k = 0; k < rings.size(); ++k)
+    if (signed_area(*rings[k]) == 0) throw Error(ring_name(k) + " has zero area");
   if (signed_area(polygon.outer) < 0) throw Error("outer ring is clockwise (must be counter-clockwise)");
   for (size_t h = 0; h < polygon.holes.size(); ++h)
     if (signed_area(polygon.holes[h]) > 0)

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/number.h"
 #include "sweep/hausdorff.h"
 
 namespace gs::sweep {
@@ -60,8 +61,8 @@ std::vector<std::vector<Polyline>> discretise(const Family& family, double delta
     const double h = step_distance(out.back(), lines, tolerance);
     if (h > delta) {
       if (next - t < 1e-12)
-        throw Error("sweep motion: the lines of " + where + " jump by " + std::to_string(h) + " m at t = " +
-                    std::to_string(t) + " (line step " + std::to_string(delta) + " m)");
+        throw Error("sweep motion: the lines of " + where + " jump by " + shortest(h) + " m at t = " +
+                    shortest(t) + " (line step " + shortest(delta) + " m)");
       dt = (next - t) * std::clamp(target / h, 0.05, 0.5);
       continue;
     }

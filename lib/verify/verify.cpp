@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/flight_log.h"
+#include "core/number.h"
 #include "core/terrain.h"
 #include "verify/cause.h"
 
@@ -186,7 +187,7 @@ std::vector<Trajectory> flight_log_trajectories(const std::vector<FlightSample>&
       TrajectoryPoint p{s.t, s.position.x, s.position.y};
       if (!out[i].empty() && out[i].back().t == p.t) {
         if (out[i].back().x == p.x && out[i].back().y == p.y) continue;  // a repeated row
-        throw Error("flight log: UAV " + std::to_string(i) + " is at two places at t=" + std::to_string(p.t) + " s");
+        throw Error("flight log: UAV " + std::to_string(i) + " is at two places at t=" + shortest(p.t) + " s");
       }
       out[i].push_back(p);
     }
@@ -226,8 +227,8 @@ std::vector<Trajectory> plan_trajectories(const Plan& plan) {
     if (!tr.empty() && t <= tr.back().t) {
       if (tr.back().x == p.x && tr.back().y == p.y) return;  // still there
       throw Error("plan: UAV " + std::to_string(i) + ", step " + std::to_string(step) +
-                  ": must move to its waypoint in no time (planned arrival " + std::to_string(t) +
-                  " s, step starts at " + std::to_string(tr.back().t) + " s)");
+                  ": must move to its waypoint in no time (planned arrival " + shortest(t) +
+                  " s, step starts at " + shortest(tr.back().t) + " s)");
     }
     tr.push_back({t, p.x, p.y});
   };

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/number.h"
 
 namespace gs::visibility {
 
@@ -34,8 +35,8 @@ void check_trajectories(const std::vector<Trajectory>& trajectories) {
         throw Error("contamination", who + ", sample " + std::to_string(k) + ": not a finite number");
       if (k > 0 && !(tr[k].t > tr[k - 1].t))
         throw Error("contamination", who + ", sample " + std::to_string(k) + ": time " +
-                                         std::to_string(tr[k].t) + " s does not follow " +
-                                         std::to_string(tr[k - 1].t) + " s");
+                                         shortest(tr[k].t) + " s does not follow " +
+                                         shortest(tr[k - 1].t) + " s");
     }
   }
 }
@@ -84,8 +85,8 @@ size_t for_each_sample(const std::vector<Trajectory>& trajectories, double resol
     }
     const double parts = std::max(1.0, std::ceil(longest / step_limit));
     if (parts > static_cast<double>(max_samples))
-      throw Error("contamination", "a UAV moves " + std::to_string(longest) + " m between t=" +
-                                       std::to_string(ta) + " s and t=" + std::to_string(tb) + " s");
+      throw Error("contamination", "a UAV moves " + shortest(longest) + " m between t=" +
+                                       shortest(ta) + " s and t=" + shortest(tb) + " s");
     const size_t m = static_cast<size_t>(parts);
     for (size_t j = 0; j < m; ++j) {
       const double u = static_cast<double>(j) / static_cast<double>(m);
@@ -229,8 +230,8 @@ ReplayResult replay_contamination(const DetectionSets& sets, const std::vector<T
           for (const Point2& p : ps) {
             const Cell c = terrain.geo.cell_of(p);
             if (!seen.inside(c))
-              throw Error("contamination: UAV position (" + std::to_string(p.x()) + ", " +
-                          std::to_string(p.y()) + ") is outside the elevation raster");
+              throw Error("contamination: UAV position (" + shortest(p.x()) + ", " +
+                          shortest(p.y()) + ") is outside the elevation raster");
             if (!seen[c]) {
               seen[c] = 1;
               cells.push_back(c);

@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "core/error.h"
+#include "core/number.h"
 
 namespace gs::visibility {
 namespace {
@@ -97,7 +98,7 @@ RayTable::RayTable(double sensor_range, double resolution) {
   if (!(resolution > 0)) throw Error("visibility: raster resolution must be > 0");
   if (!(sensor_range >= 0) || !std::isfinite(sensor_range))
     throw Error("visibility: sensor range must be a finite number ≥ 0, got " +
-                std::to_string(sensor_range));
+                shortest(sensor_range) + " m");
   double r = sensor_range / resolution;
   if (r > 250)
     throw Error("visibility: sensor range of " + std::to_string(r) +
@@ -353,7 +354,7 @@ const DetectionSet& DetectionSets::at(Cell uav) const {
 const DetectionSet& DetectionSets::at_position(double x, double y) const {
   Cell c = terrain_.geo.cell_of(x, y);
   if (!terrain_.height.inside(c))
-    throw Error("visibility: UAV position (" + std::to_string(x) + ", " + std::to_string(y) +
+    throw Error("visibility: UAV position (" + shortest(x) + ", " + shortest(y) +
                 ") is outside the elevation raster");
   return at(c);
 }

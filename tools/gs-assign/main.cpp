@@ -4,6 +4,7 @@
 #include "core/formats_io.h"
 #include "core/limits.h"
 #include "core/map_io.h"
+#include "core/number.h"
 #include "core/output.h"
 #include "core/terrain.h"
 
@@ -36,6 +37,6 @@ int main(int argc, char** argv) {
         gs::append_body(doc, gs::plan_body(plan));
         gs::write_file_atomically(opt.output, gs::dump_json(doc));
         ctx.log(std::to_string(plan.team_size) + " UAVs, planned mission time " +
-                std::to_string(plan.planned_mission_time) + " s");
+                gs::shortest(plan.planned_mission_time) + " s");
       });
 }

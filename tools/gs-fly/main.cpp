@@ -4,6 +4,7 @@
 #include "core/formats_io.h"
 #include "core/limits.h"
 #include "core/map_io.h"
+#include "core/number.h"
 #include "core/output.h"
 #include "core/terrain.h"
 #include "fly/fly.h"
@@ -57,7 +58,7 @@ int main(int argc, char** argv) {
         doc["log"] = std::filesystem::path(opt.log).filename().string();
         gs::write_file_atomically(opt.log, gs::flight_log_csv(flight.samples));
         gs::write_file_atomically(opt.output, gs::dump_json(doc));
-        ctx.log(std::to_string(plan.team_size) + " UAVs, mission time " + std::to_string(flight.summary.mission_time) +
+        ctx.log(std::to_string(plan.team_size) + " UAVs, mission time " + gs::shortest(flight.summary.mission_time) +
                 " s");
       });
 }

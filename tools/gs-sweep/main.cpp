@@ -4,6 +4,7 @@
 #include "core/formats_io.h"
 #include "core/limits.h"
 #include "core/map_io.h"
+#include "core/number.h"
 #include "core/output.h"
 #include "core/terrain.h"
 #include "sweep/sweep.h"
@@ -79,7 +80,7 @@ int main(int argc, char** argv) {
         gs::Json doc = gs::make_document("sweep", ctx.tool(), params, inputs);
         gs::append_body(doc, gs::sweep_body(plan));
         gs::write_file_atomically(opt.output, gs::dump_json(doc));
-        ctx.log("cost " + std::to_string(plan.cost_2d) + " (2D), " + std::to_string(plan.cost_adapted) +
+        ctx.log("cost " + gs::shortest(plan.cost_2d) + " (2D), " + gs::shortest(plan.cost_adapted) +
                 " with bridges; " + std::to_string(plan.steps.size()) + " steps");
       });
 }

@@ -6,8 +6,10 @@
 #include "core/error.h"
 #include "core/flight_log.h"
 #include "core/formats_io.h"
+#include "core/input.h"
 #include "core/limits.h"
 #include "core/map_io.h"
+#include "core/number.h"
 #include "core/output.h"
 #include "core/terrain.h"
 #include "verify/verify.h"
@@ -22,8 +24,7 @@ bool is_plan_file(const std::string& path) {
   };
   if (ends(".json")) return true;
   if (ends(".csv")) return false;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw gs::Error(path, "cannot open");
+  std::ifstream in = gs::open_input_file(path);
   char ch = 0;
   while (in.get(ch) && (ch == ' ' || ch == '\t' || ch == '\r' || ch == '\n')) {
   }
@@ -68,6 +69,6 @@ int main(int argc, char** argv) {
         gs::write_file_atomically(opt.output, gs::dump_json(doc));
         if (!report.guarantee) throw gs::Error(gs::verify::failure_summary(report));
         ctx.log("guarantee held: " + std::to_string(report.free_cells) + " cells clear after " +
-                std::to_string(report.samples) + " samples (" + std::to_string(report.end_time) + " s)");
+                std::to_string(report.samples) + " samples (" + gs::shortest(report.end_time) + " s)");
       });
 }

@@ -131,7 +131,16 @@ TEST(FlightCsv, BadRowsNameTheLine) {
   EXPECT_NE(error_of(h + "0,0,1.5,1,2,3,0,0,0,0,0,0,0\n").find("line 2: column step"), std::string::npos);
   EXPECT_EQ(error_of(h + "0,0,0,1,2,3,0,0,0,0,0,0,yes\n"),
             "flight.csv: line 2: column waiting: \"yes\" is not 0 or 1");
-  EXPECT_NE(error_of("t,uav,x\n" + ok).find("flight.csv: line 1: expected the header"), std::string::npos);
+  // A bad header names the column at fault instead of listing all thirteen.
+  EXPECT_EQ(error_of("t,uav,x\n" + ok),
+            "flight.csv: line 1: the header lacks columns step, y, z, vx, vy, vz, roll, pitch, yaw, waiting");
+  EXPECT_EQ(error_of("t,uav,step,x,y,z,vx,vy,roll,pitch,yaw,waiting\n" + ok),
+            "flight.csv: line 1: the header lacks column vz");
+  EXPECT_EQ(error_of(h.substr(0, h.size() - 1) + ",t\n" + ok), "flight.csv: line 1: column t appears twice in the header");
+  EXPECT_EQ(error_of("time,uav,step,x,y,z,vx,vy,vz,roll,pitch,yaw,waiting,t\n" + ok),
+            "flight.csv: line 1: unknown column \"time\" in the header");
+  EXPECT_EQ(error_of("uav,t,step,x,y,z,vx,vy,vz,roll,pitch,yaw,waiting\n" + ok),
+            "flight.csv: line 1: columns out of order (expected the header " + h.substr(0, h.size() - 1) + ")");
   EXPECT_NE(error_of("").find("flight.csv: empty file"), std::string::npos);
   EXPECT_EQ(error_of(h + ok + "\n" + ok), "flight.csv: line 3: blank line inside the data");
   EXPECT_EQ(error_of(h + ok), "no error");

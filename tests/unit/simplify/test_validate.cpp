@@ -43,6 +43,9 @@ TEST(Validate, Rejects) {
   EXPECT_EQ(error_of({outer, {square(2, 2, 2, true)}}), "hole 0 is counter-clockwise (must be clockwise)");
   EXPECT_EQ(error_of({outer, {square(20, 20, 2, false)}}), "hole 0 is outside the outer ring");
   EXPECT_EQ(error_of({outer, {Ring{{2, 2}, {3, 3}, {4, 4}}}}), "hole 0 has zero area");
+  // A symmetric bow tie's two lobes cancel to zero area: what is wrong with it is the crossing.
+  EXPECT_EQ(error_of({outer, {Ring{{2, 2}, {6, 6}, {6, 2}, {2, 6}}}}), "hole 0 intersects itself (edges 0 and 2)");
+  EXPECT_EQ(error_of({Ring{{0, 0}, {4, 4}, {4, 0}, {0, 4}}, {}}), "outer ring intersects itself (edges 0 and 2)");
   EXPECT_NE(error_of({outer, {square(8, 8, 4, false)}}).find("outer ring and hole 0 intersect"), std::string::npos);
   EXPECT_EQ(error_of({outer, {square(1, 1, 6, false), square(2, 2, 2, false)}}), "hole 1 lies inside hole 0");
   EXPECT_NE(error_of({outer, {square(1, 1, 3, false), square(4, 1, 3, false)}}).find("intersect"), std::string::npos);

@@ -1,0 +1,19 @@
+#include "core/number.h"
+
+#include <charconv>
+#include <cmath>
+
+namespace gs {
+
+std::string shortest(double v) {
+  char buf[64];
+  // Plain decimals where a reader expects them (100000, not 1e+05); exponents only for the very
+  // large and very small, where the digits would be mostly zeros.
+  const double a = std::fabs(v);
+  const bool fixed = std::isfinite(v) && (a == 0 || (a >= 1e-4 && a < 1e15));
+  const auto r = fixed ? std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed)
+                       : std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+}  // namespace gs
