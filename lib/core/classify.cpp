@@ -17,7 +17,8 @@ Terrain height_class(const Grid<float>& h, int c, int r, const MapSpec& spec) {
   int n3 = 0;
   for (int dr = -2; dr <= 2; ++dr) {
     for (int dc = -2; dc <= 2; ++dc) {
-      if (!h.inside(c + dc, r + dr) || (dc == 0 && dr == 0)) continue;
+      // A no-data neighbour is left out like one off the raster: its height is unknown, not a cliff.
+      if (!h.inside(c + dc, r + dr) || (dc == 0 && dr == 0) || !std::isfinite(h.at(c + dc, r + dr))) continue;
       const double d = std::abs(h.at(c + dc, r + dr) - h0);
       max_d = std::max(max_d, d);
       if (std::abs(dc) <= 1 && std::abs(dr) <= 1) {
@@ -84,14 +85,13 @@ Grid<Terrain> classify(const Grid<float>& height, const cv::Mat* mask_rgb, const
   if (spec.height_classification) {
     for (int r = 0; r < t.rows; ++r)
       for (int c = 0; c < t.cols; ++c) {
-        if (!std::isfinite(height.at(c, r))) {
-          t.at(c, r) = Terrain::wall;  // no data
-          continue;
-        }
-        t.at(c, r) = height_class(height, c, r, spec);
+        if (std::isfinite(height.at(c, r))) t.at(c, r) = height_class(height, c, r, spec);
       }
   }
   if (mask_rgb != nullptr && !mask_rgb->empty()) apply_mask(*mask_rgb, spec, t);
+  // No data is a wall whatever the height rule or the mask say: nothing is known to be there.
+  for (size_t i = 0; i < t.size(); ++i)
+    if (!std::isfinite(height.data[i])) t.data[i] = Terrain::wall;
   if (spec.grow_obstacles < 0) throw Error("grow_obstacles must be >= 0");
   if (spec.border < 0) throw Error("border must be >= 0");
   grow(t, spec.grow_obstacles);

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <mutex>
 #include <vector>
 
@@ -175,11 +176,26 @@ Grid<float> read_height_raster(const std::string& path, RasterInfo* info, size_t
     }
   }
   CPLErrorReset();
-  Grid<float> grid(cols, rows);
   GDALRasterBand* band = h.ds->GetRasterBand(1);
-  if (band->RasterIO(GF_Read, 0, 0, cols, rows, grid.data.data(), cols, rows, GDT_Float32, 0, 0) !=
-      CE_None)
-    throw Error(path, "cannot read raster data: " + gdal_message("truncated or corrupt"));
+  int has_no_data = 0;
+  const double no_data = band->GetNoDataValue(&has_no_data);
+  // Read as doubles, row by row, so the NoData value compares exactly as the file states it
+  // (a Float64 NoData such as -1e300 has no float twin).
+  Grid<float> grid(cols, rows);
+  std::vector<double> line(static_cast<size_t>(cols));
+  for (int r = 0; r < rows; ++r) {
+    if (band->RasterIO(GF_Read, 0, r, cols, 1, line.data(), cols, 1, GDT_Float64, 0, 0) != CE_None)
+      throw Error(path, "cannot read raster data: " + gdal_message("truncated or corrupt"));
+    for (int c = 0; c < cols; ++c) {
+      const double v = line[static_cast<size_t>(c)];
+      const bool missing = std::isnan(v) || (has_no_data && v == no_data);
+      constexpr float inf = std::numeric_limits<float>::infinity();
+      // Beyond float's range the height is not finite for us either (and load_map says so).
+      grid.at(c, r) = missing ? std::numeric_limits<float>::quiet_NaN()
+                      : std::fabs(v) > std::numeric_limits<float>::max() ? (v > 0 ? inf : -inf)
+                                                                       : static_cast<float>(v);
+    }
+  }
   return grid;
 }
 

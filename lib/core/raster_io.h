@@ -19,7 +19,8 @@ struct RasterInfo {
 };
 
 // Rasters above `max_cells` cells are refused before their pixels are allocated.
-// Band 1 (a grey image stored as identical RGB bands reads as its first band) as raw values.
+// Band 1 (a grey image stored as identical RGB bands reads as its first band) as raw values;
+// cells without data (NaN, or the band's GDAL NoData value) come back as NaN.
 Grid<float> read_height_raster(const std::string& path, RasterInfo* info,
                                size_t max_cells = kDefaultMaxCells);
 // An 8-bit colour image as CV_8UC3 in R, G, B order (alpha dropped).

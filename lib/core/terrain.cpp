@@ -1,6 +1,8 @@
 #include "core/terrain.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/error.h"
 #include "core/map_io.h"
@@ -8,6 +10,21 @@
 #include "core/raster_io.h"
 
 namespace gs {
+namespace {
+
+// After classification no-data cells are walls; the stages after it (sight, transfer heights)
+// need a number there. The highest height on the map is the safe one: it hides what any known
+// ground could hide, and a transfer over it climbs above every known obstacle.
+void fill_no_data(Grid<float>& height) {
+  float top = -std::numeric_limits<float>::infinity();
+  for (float h : height.data)
+    if (std::isfinite(h)) top = std::max(top, h);
+  for (float& h : height.data)
+    if (!std::isfinite(h)) h = top;
+}
+
+}  // namespace
+
 LoadedMap load_map(const std::filesystem::path& map_json, size_t max_cells) {
   if (max_cells == 0) max_cells = kDefaultMaxCells;
   LoadedMap m;
@@ -32,6 +49,12 @@ LoadedMap load_map(const std::filesystem::path& map_json, size_t max_cells) {
   t.shrub_height = m.spec.shrub_height;
   t.height = Grid<float>(raw.cols, raw.rows);
   for (size_t i = 0; i < raw.size(); ++i) {
+    // NaN is how the reader marks no data (a NaN cell or the band's NoData value).
+    if (std::isnan(raw.data[i])) {
+      t.height.data[i] = raw.data[i];
+      ++m.no_data_cells;
+      continue;
+    }
     double h = double(raw.data[i]) * m.spec.height_scale + m.spec.height_offset;
     if (!std::isfinite(h)) {
       int c = static_cast<int>(i % raw.cols), r = static_cast<int>(i / raw.cols);
@@ -40,6 +63,8 @@ LoadedMap load_map(const std::filesystem::path& map_json, size_t max_cells) {
     }
     t.height.data[i] = static_cast<float>(h);
   }
+  if (m.no_data_cells == raw.size())
+    throw Error(m.spec.elevation_path, "no cell has data (every height is NaN or the band's NoData value)");
   cv::Mat mask;
   if (!m.spec.mask_path.empty()) {
     mask = read_rgb_raster(m.spec.mask_path, max_cells);
@@ -50,6 +75,7 @@ LoadedMap load_map(const std::filesystem::path& map_json, size_t max_cells) {
                                         std::to_string(raw.rows));
   }
   t.terrain = classify(t.height, mask.empty() ? nullptr : &mask, m.spec);
+  fill_no_data(t.height);
   t.reachable = reachable_free_space(t.terrain, m.spec.start);
   return m;
 }

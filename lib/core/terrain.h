@@ -23,6 +23,8 @@ namespace gs {
 //   symmetric in R and B): green (R < 120, G > 200, B < 120) → vegetation when
 //   spec.mask_vegetation; otherwise wall unless R, G and B are all > spec.mask_wall_threshold;
 //   other cells keep their height class.
+// - Non-finite heights (no data) are walls, whatever the rule and the mask say; the height rule
+//   leaves them out of a neighbour's windows as it does cells off the raster.
 // - Non-traversable cells are then grown by spec.grow_obstacles cells (8-neighbourhood, a grown
 //   cell takes the strongest class around it), and finally spec.border cells around the image
 //   become wall.
@@ -36,9 +38,13 @@ struct LoadedMap {
   MapSpec spec;
   Terrain25D terrain;
   std::vector<InputRef> inputs;  // map.json, elevation, mask
+  // Cells without data (NaN, or the GeoTIFF band's NoData value): walls, given the map's highest
+  // height in terrain.height so that sight and transfers treat them conservatively.
+  size_t no_data_cells = 0;
 };
 
 // Reads map.json, its rasters, classifies and finds E. Throws gs::Error on any bad input.
+// No-data cells become walls (see LoadedMap::no_data_cells); other non-finite heights are refused.
 LoadedMap load_map(const std::filesystem::path& map_json, size_t max_cells = 0 /* 0: default */);
 
 // Throws gs::Error("<what> (x, y) lies outside the elevation raster, which spans x a to b, y c

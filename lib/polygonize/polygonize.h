@@ -32,6 +32,7 @@ struct PolygonizeOptions {
 
 struct PolygonizeStats {
   size_t free_cells = 0;        // |E|
+  size_t no_data_cells = 0;     // cells of the map without data (walls); set by the caller, who read the map
   size_t vertices = 0;          // outer + holes
   size_t holes = 0;
   double area_cells = 0;        // polygon area (outer − holes) in cells²

@@ -5,6 +5,7 @@ namespace gs::polygonize {
 Json stats_json(const PolygonizeStats& s) {
   Json j;
   j["free_cells"] = s.free_cells;
+  j["no_data_cells"] = s.no_data_cells;
   j["vertices"] = s.vertices;
   j["holes"] = s.holes;
   j["area_cells"] = s.area_cells;

@@ -28,7 +28,11 @@ A case may hold, besides "name", "tool", "args", "exit" and "stderr" (exact, or 
                                                8-bit) single-strip TIFF; "values" row by
                                                row (numbers, "nan", "inf", "-inf"; missing:
                                                the strip is declared but absent); "pixel_size"
-                                               (with "origin") adds GeoTIFF georeferencing
+                                               (with "origin") adds GeoTIFF georeferencing,
+                                               "epsg" its CRS (projected, or geographic with
+                                               "geographic": true), "nodata" GDAL's NoData
+                                               tag (text), "palette" (8-bit only) a colour
+                                               map: [[r, g, b], ...] 8-bit, rest black
   "before":    [{"tool", "args"}]            tools run in {tmp} before the case; each must exit 0
   "absent":    [name]                        files that must not exist afterwards
   "present":   [name]                        files that must exist afterwards
@@ -145,11 +149,17 @@ def generate_tiff(spec: dict) -> bytes:
         entries.append((tag, kind, len(vals), struct.pack("<" + fmt * len(vals), *vals)))
 
     strip_offset = 8  # pixels follow the header directly
+    palette = spec.get("palette")
+    if palette is not None and not byte:
+        raise ValueError("tiff: a palette needs \"bits\": 8")
     add(256, long_, [width])
     add(257, long_, [height])
     add(258, short, [8 if byte else 32])  # bits per sample
     add(259, short, [1])            # no compression
-    add(262, short, [1])            # black is zero
+    add(262, short, [3 if palette is not None else 1])  # palette, or black is zero
+    if palette is not None:        # ColorMap: 256 reds, then greens, then blues, 16 bits each
+        entries_rgb = [list(c) for c in palette] + [[0, 0, 0]] * (256 - len(palette))
+        add(320, short, [c[k] * 257 for k in range(3) for c in entries_rgb])
     add(273, long_, [strip_offset])
     add(277, short, [1])            # samples per pixel
     add(278, long_, [height])       # rows per strip
@@ -160,7 +170,15 @@ def generate_tiff(spec: dict) -> bytes:
         ox, oy = spec.get("origin", [0.0, 0.0])
         add(33550, double, [size, size, 0.0])                # ModelPixelScale
         add(33922, double, [0.0, 0.0, 0.0, ox, oy, 0.0])     # ModelTiepoint
-        add(34735, short, [1, 1, 0, 1, 1025, 0, 1, 1])       # GeoKeys: raster is area
+        keys = [(1025, 1)]                                   # GeoKeys: raster is area
+        if "epsg" in spec:  # model type 2 geographic, 1 projected; then the CRS's own key
+            geographic = spec.get("geographic", False)
+            keys += [(1024, 2 if geographic else 1), (2048 if geographic else 3072, spec["epsg"])]
+        keys.sort()
+        add(34735, short, [1, 1, 0, len(keys)] + [v for k, value in keys for v in (k, 0, 1, value)])
+    if "nodata" in spec:
+        text = spec["nodata"].encode() + b"\0"
+        entries.append((42113, 2, len(text), text))  # GDAL_NODATA, ASCII
     entries.sort()
     ifd_offset = 8 + len(pixels)
     ifd_offset += ifd_offset % 2
@@ -172,7 +190,7 @@ def generate_tiff(spec: dict) -> bytes:
             table += struct.pack("<HHI", tag, kind, count) + raw.ljust(4, b"\0")
         else:
             table += struct.pack("<HHII", tag, kind, count, extra_offset + len(out_values))
-            out_values += raw
+            out_values += raw + b"\0" * (len(raw) % 2)  # values start on a word boundary
     head = b"II*\0" + struct.pack("<I", ifd_offset)
     body = pixels + b"\0" * (ifd_offset - 8 - len(pixels))
     return head + body + struct.pack("<H", len(entries)) + table + b"\0\0\0\0" + out_values

@@ -2,26 +2,14 @@
 
 #include <gdal_priv.h>
 
-#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/error.h"
+#include "testing/gdal_dataset.h"
 
 namespace gs::testing {
 namespace {
-
-struct DatasetCloser {
-  void operator()(GDALDataset* d) const { GDALClose(d); }
-};
-using Dataset = std::unique_ptr<GDALDataset, DatasetCloser>;
-
-Dataset open(const std::filesystem::path& p) {
-  GDALAllRegister();
-  Dataset d(static_cast<GDALDataset*>(GDALOpen(p.string().c_str(), GA_ReadOnly)));
-  if (!d) throw Error(p.string(), "cannot open with GDAL");
-  return d;
-}
 
 std::vector<uint8_t> read_band(GDALDataset& d, int band, const std::string& name) {
   const int w = d.GetRasterXSize(), h = d.GetRasterYSize();
@@ -38,7 +26,7 @@ FreiburgMap read_freiburg(const std::filesystem::path& dir) {
   FreiburgMap m;
   {
     const auto path = dir / "elevation.tif";
-    Dataset d = open(path);
+    Dataset d = open_dataset(path);
     const int w = d->GetRasterXSize(), h = d->GetRasterYSize();
     const std::vector<uint8_t> grey = read_band(*d, 1, path.string());
     m.height = Grid<float>(w, h);
@@ -52,7 +40,7 @@ FreiburgMap read_freiburg(const std::filesystem::path& dir) {
   }
   {
     const auto path = dir / "mask.tif";
-    Dataset d = open(path);
+    Dataset d = open_dataset(path);
     const int w = d->GetRasterXSize(), h = d->GetRasterYSize();
     if (w != m.height.cols || h != m.height.rows) throw Error(path.string(), "size differs");
     if (d->GetRasterCount() < 3) throw Error(path.string(), "needs at least 3 bands");

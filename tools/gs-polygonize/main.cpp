@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
         gs::polygonize::PolygonizeStats stats;
         gs::PolygonWithHoles polygon =
             gs::polygonize::polygonize(map.terrain.reachable, map.terrain.geo, mission.alpha, &stats);
+        stats.no_data_cells = map.no_data_cells;
         std::vector<gs::InputRef> inputs = gs::collect_inputs({}, &map, opt.mission);
         gs::Json params = gs::mission_to_json(mission, keys);
         params["map"] = map.spec.name;

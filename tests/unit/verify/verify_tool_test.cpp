@@ -1,6 +1,5 @@
 // verify.json against schemas/verify.schema.json, and the gs-verify executable end to end.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -14,6 +13,7 @@
 #include "core/raster_io.h"
 #include "testing/paths.h"
 #include "testing/scratch.h"
+#include "testing/tools.h"
 #include "testing/verify_scenes.h"
 #include "verify/verify.h"
 
@@ -25,24 +25,9 @@ struct TempDir : gs::testing::TempDir {
   TempDir() : gs::testing::TempDir("gs_verify_test") {}
 };
 
-int run(const std::string& command) {
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-// scripts/validate-json on the files (one interpreter start for all: it is the slow part).
-int validate(const std::vector<fs::path>& files, bool quiet = false) {
-  std::string command = "python3 " + (gs::testing::source_dir() / "scripts" / "validate-json").string();
-  for (const auto& f : files) command += " " + f.string();
-  return run(command + (quiet ? " 2>/dev/null" : " 2>&1"));
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using gs::testing::run_command;
+using gs::testing::slurp;
+using gs::testing::validate_json;
 
 gs::Mission mission() {
   gs::Mission m;
@@ -86,7 +71,7 @@ TEST(VerifyJson, PassingAndFailingReportsValidate) {
   ASSERT_FALSE(fail.guarantee);
   write_document(dir.path / "pass.json", pass);
   write_document(dir.path / "fail.json", fail);
-  EXPECT_EQ(validate({dir.path / "pass.json", dir.path / "fail.json"}), 0);
+  EXPECT_EQ(validate_json({dir.path / "pass.json", dir.path / "fail.json"}), 0);
   const gs::Json j = gs::read_json_file(dir.path / "fail.json");
   EXPECT_EQ(j["first_recontamination"]["cause"], "gap between UAV 1 and UAV 2");
   EXPECT_EQ(j["guarantee"], false);
@@ -95,11 +80,11 @@ TEST(VerifyJson, PassingAndFailingReportsValidate) {
   gs::Json bad = j;
   bad["first_recontamination"]["kind"] = "somewhere";
   gs::write_file_atomically((dir.path / "bad1.json").string(), gs::dump_json(bad));
-  EXPECT_NE(validate({dir.path / "bad1.json"}, true), 0);
+  EXPECT_NE(validate_json({dir.path / "bad1.json"}, true), 0);
   bad = j;
   bad["extra"] = 1;
   gs::write_file_atomically((dir.path / "bad2.json").string(), gs::dump_json(bad));
-  EXPECT_NE(validate({dir.path / "bad2.json"}, true), 0);
+  EXPECT_NE(validate_json({dir.path / "bad2.json"}, true), 0);
 }
 
 // A flat map on disk: elevation GeoTIFF (all 0), height rule on, 2-cell wall border.
@@ -134,8 +119,8 @@ TEST(VerifyTool, PlanAndFlightLogEndToEnd) {
   fs::copy_file(dir.path / "flight.csv", dir.path / "flight.log");
   const std::string flags = " --map " + map.string() + " --flight-height 3 --sensor-range 1.5 --target-height 0.2 --threads 2";
   auto verify = [&](const std::string& input, const std::string& out) {
-    return run(exe.string() + " " + (dir.path / input).string() + flags + " -o " + (dir.path / out).string() + " 2> " +
-               (dir.path / (out + ".err")).string());
+    return run_command(exe.string() + " " + (dir.path / input).string() + flags + " -o " + (dir.path / out).string() +
+                       " 2> " + (dir.path / (out + ".err")).string());
   };
 
   EXPECT_EQ(verify("good.json", "good.verify.json"), 0) << slurp(dir.path / "good.verify.json.err");
@@ -153,7 +138,7 @@ TEST(VerifyTool, PlanAndFlightLogEndToEnd) {
 
   EXPECT_EQ(verify("gap.json", "gap.verify.json"), 1);
   ASSERT_TRUE(fs::exists(dir.path / "gap.verify.json"));  // written before failing
-  EXPECT_EQ(validate({dir.path / "good.verify.json", dir.path / "flight.csv.verify.json",
+  EXPECT_EQ(validate_json({dir.path / "good.verify.json", dir.path / "flight.csv.verify.json",
                       dir.path / "flight.log.verify.json", dir.path / "gap.verify.json"}),
             0);
   const std::string err = slurp(dir.path / "gap.verify.json.err");
@@ -163,7 +148,7 @@ TEST(VerifyTool, PlanAndFlightLogEndToEnd) {
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
 
   // Usage errors exit 2, bad input 1.
-  EXPECT_EQ(run(exe.string() + " 2>/dev/null"), 2);
+  EXPECT_EQ(run_command(exe.string() + " 2>/dev/null"), 2);
   std::ofstream(dir.path / "junk.json") << "{\"schema\": \"gs-poses/1\"}";
   EXPECT_EQ(verify("junk.json", "junk.verify.json"), 1);
 }
