@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -136,6 +137,77 @@ GdalHandle open_with_gdal(const std::string& path, size_t max_cells) {
   return h;
 }
 
+// "EPSG:4326 (WGS 84)", or the name alone when the CRS has no authority code.
+std::string crs_label(const OGRSpatialReference& srs) {
+  const char* code = srs.GetAuthorityCode(nullptr);
+  const char* name = srs.GetAuthorityName(nullptr);
+  const char* title = srs.GetName();
+  std::string label = code && name ? std::string(name) + ":" + code : "";
+  if (title && *title) label += label.empty() ? std::string("\"") + title + "\"" : std::string(" (") + title + ")";
+  return label.empty() ? "without a name" : label;
+}
+
+// The CRS as map.json and the outputs carry it: "EPSG:n" when it has such a code, else its WKT on
+// one line, so a local or custom CRS reaches free.tif and polygon.json instead of vanishing.
+std::string crs_text(const OGRSpatialReference& srs) {
+  const char* code = srs.GetAuthorityCode(nullptr);
+  const char* name = srs.GetAuthorityName(nullptr);
+  if (code && name) return std::string(name) + ":" + code;
+  char* wkt = nullptr;
+  const char* const options[] = {"FORMAT=WKT2_2019", "MULTILINE=NO", nullptr};
+  std::string text;
+  if (srs.exportToWkt(&wkt, options) == OGRERR_NONE && wkt) text = wkt;
+  CPLFree(wkt);
+  return text;
+}
+
+// Heights and cells must be metres: a raster in degrees would be read as cells a degree wide.
+// The suggested zone is the UTM zone of the raster's centre (GeoTIFF keeps longitude as x).
+[[noreturn]] void refuse_geographic(const std::string& path, const OGRSpatialReference& srs, const double* gt,
+                                    int cols, int rows) {
+  std::string example;
+  if (gt) {
+    const double lon = gt[0] + 0.5 * cols * gt[1], lat = gt[3] + 0.5 * rows * gt[5];
+    if (std::fabs(lon) <= 360 && std::fabs(lat) <= 90) {
+      // Longitudes may be given beyond ±180 (0 to 360 east, say): fold them into zones 1 to 60.
+      const double wrapped = std::fmod(std::fmod(lon + 180, 360) + 360, 360);
+      const int zone = std::clamp(static_cast<int>(wrapped / 6) + 1, 1, 60);
+      const std::filesystem::path p(path);
+      const std::string out = (p.parent_path() / (p.stem().string() + "-utm" + p.extension().string())).string();
+      example = ", e.g. gdalwarp -t_srs EPSG:" + std::to_string((lat >= 0 ? 32600 : 32700) + zone) + " " + path +
+                " " + out;
+    }
+  }
+  throw Error(path, "CRS " + crs_label(srs) + " is geographic (degrees); reproject it to a projected CRS in metres" +
+                        example);
+}
+
+cv::Mat expand_palette(const std::string& path, const GdalHandle& h, const GDALColorTable& palette) {
+  const GDALPaletteInterp kind = palette.GetPaletteInterpretation();
+  if (kind != GPI_RGB && kind != GPI_Gray)
+    throw Error(path, "colour palette is not RGB or grey (CMYK and HLS palettes are not supported)");
+  const int cols = h.ds->GetRasterXSize(), rows = h.ds->GetRasterYSize();
+  std::vector<int32_t> index(static_cast<size_t>(cols) * rows);
+  if (h.ds->GetRasterBand(1)->RasterIO(GF_Read, 0, 0, cols, rows, index.data(), cols, rows, GDT_Int32, 0, 0) !=
+      CE_None)
+    throw Error(path, "cannot read raster data: " + gdal_message("truncated or corrupt"));
+  cv::Mat rgb(rows, cols, CV_8UC3);
+  const int entries = palette.GetColorEntryCount();
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) {
+      const int32_t i = index[static_cast<size_t>(r) * cols + c];
+      if (i < 0 || i >= entries)
+        throw Error(path, "cell (" + std::to_string(c) + ", " + std::to_string(r) + ") has colour index " +
+                              std::to_string(i) + ", but the palette has " + std::to_string(entries) + " entries");
+      const GDALColorEntry* e = palette.GetColorEntry(i);
+      // A grey palette keeps its level in c1.
+      const short g = kind == GPI_Gray ? e->c1 : e->c2, b = kind == GPI_Gray ? e->c1 : e->c3;
+      rgb.at<cv::Vec3b>(r, c) = cv::Vec3b(cv::saturate_cast<uint8_t>(e->c1), cv::saturate_cast<uint8_t>(g),
+                                          cv::saturate_cast<uint8_t>(b));
+    }
+  return rgb;
+}
+
 }  // namespace
 
 Grid<float> read_height_raster(const std::string& path, RasterInfo* info, size_t max_cells) {
@@ -169,14 +241,16 @@ Grid<float> read_height_raster(const std::string& path, RasterInfo* info, size_t
     meta.geo.origin_x = gt[0];
     meta.geo.origin_y = gt[3];
     meta.geo.resolution = gt[1];
-    if (const OGRSpatialReference* srs = h.ds->GetSpatialRef()) {
-      const char* code = srs->GetAuthorityCode(nullptr);
-      const char* name = srs->GetAuthorityName(nullptr);
-      if (code && name) meta.geo.crs = std::string(name) + ":" + code;
-    }
+  }
+  if (const OGRSpatialReference* srs = h.ds->GetSpatialRef()) {
+    if (srs->IsGeographic()) refuse_geographic(path, *srs, meta.has_geotransform ? gt : nullptr, cols, rows);
+    meta.geo.crs = crs_text(*srs);
   }
   CPLErrorReset();
   GDALRasterBand* band = h.ds->GetRasterBand(1);
+  if (band->GetColorInterpretation() == GCI_PaletteIndex || band->GetColorTable())
+    throw Error(path, "band 1 is a colour palette (its values are colour indices, not heights); "
+                      "give the heights as a grey raster");
   int has_no_data = 0;
   const double no_data = band->GetNoDataValue(&has_no_data);
   // Read as doubles, row by row, so the NoData value compares exactly as the file states it
@@ -209,6 +283,8 @@ cv::Mat read_rgb_raster(const std::string& path, size_t max_cells) {
   GdalHandle h = open_with_gdal(path, max_cells);
   int cols = h.ds->GetRasterXSize(), rows = h.ds->GetRasterYSize();
   int bands = h.ds->GetRasterCount();
+  // The mask is read by colour, so a palette mask means the colours its indices stand for.
+  if (const GDALColorTable* palette = h.ds->GetRasterBand(1)->GetColorTable()) return expand_palette(path, h, *palette);
   cv::Mat rgb(rows, cols, CV_8UC3);
   std::vector<uint8_t> plane(static_cast<size_t>(cols) * rows);
   for (int b = 0; b < 3; ++b) {

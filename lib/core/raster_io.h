@@ -20,10 +20,13 @@ struct RasterInfo {
 
 // Rasters above `max_cells` cells are refused before their pixels are allocated.
 // Band 1 (a grey image stored as identical RGB bands reads as its first band) as raw values;
-// cells without data (NaN, or the band's GDAL NoData value) come back as NaN.
+// cells without data (NaN, or the band's GDAL NoData value) come back as NaN. Refuses a GeoTIFF
+// in a geographic CRS (degrees; the message suggests the UTM zone) and a palette band. The CRS
+// goes into info->geo.crs as "EPSG:n", or as one-line WKT when it has no such code.
 Grid<float> read_height_raster(const std::string& path, RasterInfo* info,
                                size_t max_cells = kDefaultMaxCells);
-// An 8-bit colour image as CV_8UC3 in R, G, B order (alpha dropped).
+// An 8-bit colour image as CV_8UC3 in R, G, B order (alpha dropped); a palette band is expanded
+// to the colours of its RGB or grey colour table.
 cv::Mat read_rgb_raster(const std::string& path, size_t max_cells = kDefaultMaxCells);
 
 // Single-band 8-bit GeoTIFF with the given georeferencing.
