@@ -136,7 +136,8 @@ TEST(FlightCsv, BadRowsNameTheLine) {
             "flight.csv: line 1: the header lacks columns step, y, z, vx, vy, vz, roll, pitch, yaw, waiting");
   EXPECT_EQ(error_of("t,uav,step,x,y,z,vx,vy,roll,pitch,yaw,waiting\n" + ok),
             "flight.csv: line 1: the header lacks column vz");
-  EXPECT_EQ(error_of(h.substr(0, h.size() - 1) + ",t\n" + ok), "flight.csv: line 1: column t appears twice in the header");
+  EXPECT_EQ(error_of(h.substr(0, h.size() - 1) + ",t\n" + ok),
+            "flight.csv: line 1: column t appears twice in the header");
   EXPECT_EQ(error_of("time,uav,step,x,y,z,vx,vy,vz,roll,pitch,yaw,waiting,t\n" + ok),
             "flight.csv: line 1: unknown column \"time\" in the header");
   EXPECT_EQ(error_of("uav,t,step,x,y,z,vx,vy,vz,roll,pitch,yaw,waiting\n" + ok),
