@@ -2,17 +2,16 @@
 // Costs of DESIGN §4 in UAVs (line length / (2 s_range)), kept real; nothing is rounded here.
 //
 // The split oracle c(o | i,j) = min over p on e_o of g_i(p) + g_j(p), g = geodesic distance from
-// an edge. On e_o each g_i is a lower envelope of "sources" (the start of the last straight leg:
-// a corner with its geodesic weight, or the perpendicular to e_i), each valid on one interval of
-// e_o (what a point sees of a segment is connected in a simply connected polygon). The envelope
-// is continuous and a switch between sources is a concave kink, so the minimum of the sum is at
-// an end of e_o or at the stationary point of one pair of sources — a convex 1-D problem with a
-// closed form. The sources of each (i, o) are found as the minimisers at samples of e_o, their
-// intervals by bisection; sampled values are kept as a floor so the result is never worse than
-// sampling. Every value returned is the length of an actual path, so it is an upper bound of the
-// true minimum and exact when the sampling found the right sources (tests measure this).
+// an edge. A geodesic from e_i to p ends with a straight leg from a "source": a reflex corner
+// with its geodesic weight, an end corner of e_i, or the perpendicular foot on e_i. So on e_o,
+// g_i = min over the sources of (source's value), each source counted only where its last leg is
+// visible and the path through it is taut (turns round its corner). Each source's value is convex
+// along e_o, so min of g_i + g_j = min over pairs of sources of a convex 1-D minimum over the
+// parameters where both are valid: at an end of such a range or at the pair's stationary point,
+// in closed form. The ranges are exact up to rounding: visibility of a moving segment changes only
+// where it passes a vertex (a root of a quadratic in the parameter), so one visibility test per
+// piece between those roots decides it. Every value returned is the length of an actual path.
 #include <memory>
-#include <mutex>
 #include <vector>
 
 #include "sweep/geodesic.h"
@@ -21,7 +20,7 @@ namespace gs::sweep {
 
 class CostModel {
  public:
-  CostModel(const Geodesic& geodesic, double sensor_range, int samples_per_edge = 16);
+  CostModel(const Geodesic& geodesic, double sensor_range);
 
   int size() const { return geo_.size(); }
   const Geodesic& geodesic() const { return geo_; }
@@ -36,22 +35,33 @@ class CostModel {
   double distance_to_edge_point(int i, int o, double t) const;
 
  private:
-  struct Interval { double lo = 1, hi = 0; };
-  struct SourceOnEdge { Source source; Interval valid; };
-  struct EdgeSamples {
-    std::vector<double> t;                 // sample parameters on e_o
-    std::vector<double> dist;              // [k * n + i] = g_i(p_k) in metres
-    std::vector<std::vector<SourceOnEdge>> sources;  // per edge i
+  struct Span { double lo, hi; };  // closed parameter range on e_o
+  struct Candidate {
+    Source source;
+    std::vector<Span> spans;  // where its last leg is visible and the path taut
   };
-  const EdgeSamples& samples(int o) const;
-  Interval interval(int o, int i, const Source& s, const EdgeSamples& es,
-                    const std::vector<char>& seen) const;
+  // The far end of a last leg while its near end runs along e_o: a fixed corner, or the foot
+  // on e_i at parameter s0 + s1·t.
+  struct LegEnd {
+    int corner = -1, edge = -1;
+    double s0 = 0, s1 = 0;
+  };
+  struct EdgeCache {
+    std::vector<std::unique_ptr<std::vector<Span>>> corner;     // per corner: parts of e_o it sees
+    std::vector<std::unique_ptr<std::vector<Candidate>>> from;  // per edge i: sources on e_o
+    std::vector<double> at_start, at_end;                       // g_i at the end corners of e_o
+  };
+  EdgeCache& cache(int o) const;
+  const std::vector<Span>& corner_spans(int o, int c) const;
+  const std::vector<Candidate>& candidates(int o, int i) const;
+  std::vector<Span> visible_spans(int o, const LegEnd& end, double lo, double hi) const;
   double split_metres(int o, int i, int j, double* t) const;
 
   const Geodesic& geo_;
   double range_;
-  int samples_per_edge_;
-  mutable std::vector<std::unique_ptr<EdgeSamples>> cache_;
+  int orient_ = 1;  // +1 counter-clockwise: the inside is left of each edge
+  std::vector<char> reflex_;  // per corner
+  mutable std::vector<std::unique_ptr<EdgeCache>> cache_;
 };
 
 }  // namespace gs::sweep

@@ -53,10 +53,14 @@ class Geodesic {
   bool visible(const Site& a, const Site& b) const;
 
   const std::vector<int>& reflex() const { return reflex_; }
+  // The other side of a bridge edge e (same segment, opposite direction), or −1.
+  int bridge_twin(int e) const { return twin_edge_[wrap(e)]; }
   // Geodesic distance (metres) between edges a and b.
   double edge_distance(int a, int b) const { return edge_dist_[a * size() + b]; }
   // Geodesic distance from edge a to reflex corner number r (index into reflex()).
   double edge_to_reflex(int a, int r) const { return g_[a * reflex_.size() + r]; }
+  // The reflex corner (index into reflex()) before r on that geodesic, −1 if it leaves e_a there.
+  int reflex_before(int a, int r) const { return pred_[a * reflex_.size() + r]; }
   // Distances from every edge to a boundary site, with the source of each last leg.
   void distances_to(const Site& s, std::vector<double>& dist, std::vector<Source>& source,
                     std::vector<char>* reflex_visible = nullptr) const;
