@@ -47,6 +47,29 @@ CostModel::CostModel(const Geodesic& geodesic, double sensor_range)
   orient_ = area2 > 0 ? 1 : -1;
   reflex_.assign(size(), 0);
   for (int c : geo_.reflex()) reflex_[c] = 1;
+  // The taut test's directions, fixed per reflex corner and per (edge, corner); (0, 0) where
+  // undefined (a corner reached at distance 0, or from its own twin), which disables the test.
+  const auto& reflex = geo_.reflex();
+  const size_t nr = reflex.size();
+  exterior_.assign(2 * nr, 0);
+  arrival_.assign(2 * nr * size(), 0);
+  auto unit = [](double x, double y, double* out) {
+    const double l = std::sqrt(x * x + y * y);
+    if (l > 0) out[0] = x / l, out[1] = y / l;
+  };
+  for (size_t r = 0; r < nr; ++r) {
+    const int c = reflex[r];
+    const Point2 &cv = geo_.vertex(c), &cp = geo_.vertex(c - 1), &cn = geo_.vertex(c + 1);
+    const double lp = distance_between(cv, cp), ln = distance_between(cv, cn);
+    unit((cp.x() - cv.x()) / lp + (cn.x() - cv.x()) / ln, (cp.y() - cv.y()) / lp + (cn.y() - cv.y()) / ln,
+         &exterior_[2 * r]);
+    for (int i = 0; i < size(); ++i) {
+      if (!(geo_.edge_to_reflex(i, static_cast<int>(r)) < kInfinity)) continue;
+      const int before = geo_.reflex_before(i, static_cast<int>(r));
+      const Point2 q = before >= 0 ? geo_.vertex(reflex[before]) : geo_.edge_point(i, geo_.foot(i, cv));
+      unit(cv.x() - q.x(), cv.y() - q.y(), &arrival_[2 * (i * nr + r)]);
+    }
+  }
 }
 
 double CostModel::block(int i, int j) const {
@@ -224,20 +247,14 @@ const std::vector<CostModel::Candidate>& CostModel::candidates(int o, int i) con
     const int c = reflex[r];
     if (!(w < kInfinity) || (w == 0 && (c == i || c == geo_.wrap(i + 1)))) continue;
     const Point2& cv = geo_.vertex(c);
-    const int before = geo_.reflex_before(i, static_cast<int>(r));
-    const Point2 q = before >= 0 ? geo_.vertex(reflex[before]) : geo_.edge_point(i, geo_.foot(i, cv));
-    double ux = cv.x() - q.x(), uy = cv.y() - q.y();
-    const Point2 &cp = geo_.vertex(c - 1), &cn = geo_.vertex(c + 1);
-    const double lp = distance_between(cv, cp), ln = distance_between(cv, cn);
-    double mx = (cp.x() - cv.x()) / lp + (cn.x() - cv.x()) / ln, my = (cp.y() - cv.y()) / lp + (cn.y() - cv.y()) / ln;
-    const double ul = std::hypot(ux, uy), ml = std::hypot(mx, my);
+    const double ux = arrival_[2 * (i * reflex.size() + r)], uy = arrival_[2 * (i * reflex.size() + r) + 1];
+    const double mx = exterior_[2 * r], my = exterior_[2 * r + 1];
     const double turn = cross(mx, my, ux, uy);
     double lo = 0, hi = 1;
-    if (ul > 0 && ml > 0 && turn != 0) {
+    if (turn != 0) {
       const double sigma = turn > 0 ? 1 : -1;
-      ux /= ul, uy /= ul, mx /= ml, my /= ml;
       const double wx = p0.x() - cv.x(), wy = p0.y() - cv.y();
-      const double tol = 1e-9 * (std::hypot(wx, wy) + distance_between(cv, p1));
+      const double tol = 1e-9 * (std::abs(wx) + std::abs(wy) + std::abs(dpx) + std::abs(dpy));
       if (!clip(sigma * cross(mx, my, wx, wy) + tol, sigma * cross(mx, my, dpx, dpy), lo, hi) ||
           !clip(sigma * cross(wx, wy, ux, uy) + tol, sigma * cross(dpx, dpy, ux, uy), lo, hi))
         continue;

@@ -61,6 +61,9 @@ class CostModel {
   double range_;
   int orient_ = 1;  // +1 counter-clockwise: the inside is left of each edge
   std::vector<char> reflex_;  // per corner
+  // Unit vectors (x, y) per reflex corner: into its exterior wedge; per (edge i, reflex corner):
+  // the direction of the geodesic from e_i as it arrives at the corner.
+  std::vector<double> exterior_, arrival_;
   mutable std::vector<std::unique_ptr<EdgeCache>> cache_;
 };
 
