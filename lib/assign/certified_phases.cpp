@@ -24,8 +24,9 @@ double distance_to_leg(const Point2& p, const Point2& a, const Point2& b) {
 
 // The splits of the wave that `f` names, as phase vectors (phases scaled by 2 first, so that a new
 // wave fits between two old ones; compact() renumbers).
-std::vector<std::vector<int>> splits(const std::vector<int>& phases, const certify::TransitionFailure& f,
-                                     const std::vector<Point2>& from, const std::vector<Point2>& to) {
+std::vector<std::vector<int>> splits(const certify::Certifier& certifier, const std::vector<int>& phases,
+                                     const certify::TransitionFailure& f, const std::vector<Point2>& from,
+                                     const std::vector<Point2>& to) {
   const size_t n = phases.size();
   std::vector<int> base(n);
   for (size_t i = 0; i < n; ++i) base[i] = 2 * phases[i] + 1;
@@ -41,6 +42,28 @@ std::vector<std::vector<int>> splits(const std::vector<int>& phases, const certi
     before[static_cast<size_t>(u)] = wave - 1;  // alone, before the rest of its wave leaves
     out.push_back(compact(after));
     out.push_back(compact(before));
+  }
+  // Those that see the leaked cell from where they are leave last, once the others have arrived;
+  // those that will see it from where they go arrive first.
+  std::vector<int> keep = base, bring = base;
+  bool any_keep = false, any_bring = false;
+  for (size_t i : movers) {
+    if (certifier.sees_now(i, f.cell)) {
+      keep[i] = wave + 1;
+      any_keep = true;
+    }
+    if (certifier.sees_after(i, f.cell)) {
+      bring[i] = wave - 1;
+      any_bring = true;
+    }
+  }
+  if (any_keep) out.push_back(compact(keep));
+  if (any_bring) out.push_back(compact(bring));
+  if (any_keep && any_bring) {
+    std::vector<int> both = keep;
+    for (size_t i : movers)
+      if (bring[i] != base[i]) both[i] = wave - 1;
+    out.push_back(compact(both));
   }
   // One at a time, ordered by distance to the leak.
   std::vector<size_t> order = movers;
@@ -73,7 +96,7 @@ PhaseRepair certified_phases(certify::Certifier& certifier, const std::vector<Po
   for (int round = 0; round < rounds && failure; ++round) {
     std::optional<std::vector<int>> best;
     std::optional<certify::TransitionFailure> best_failure;
-    for (const std::vector<int>& candidate : splits(current, *failure, from, to)) {
+    for (const std::vector<int>& candidate : splits(certifier, current, *failure, from, to)) {
       std::optional<certify::TransitionFailure> g = certifier.check(to, candidate, step);
       if (!g) {
         r.phases = candidate;

@@ -18,7 +18,9 @@ struct PhaseRepair {
 
 // Tries `phases` for the transition of the UAVs from `from` to `to` (step `step`) and, when it
 // fails, splits the leaking wave: each UAV the failure names alone after the rest of its wave or
-// before it, or the whole wave one UAV at a time (nearest to the leak first, or last). The split
+// before it; the UAVs that see the leaked cell from where they are leaving last, those that will
+// see it from where they go arriving first; or the whole wave one UAV at a time (nearest to the
+// leak first, or last). The split
 // that certifies wins; otherwise the one with the fewest leaked cells is split further, at most
 // `rounds` times.
 PhaseRepair certified_phases(certify::Certifier& certifier, const std::vector<Point2>& from,

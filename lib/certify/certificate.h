@@ -119,6 +119,11 @@ class Certifier {
                                          int step = 0);
   void advance(const std::vector<Point2>& targets);
 
+  // Whether UAV `uav`, hovering at its current waypoint, is guaranteed to see `cell`; and
+  // whether it will be, hovering at its target of the transition last checked.
+  bool sees_now(size_t uav, Cell cell) const;
+  bool sees_after(size_t uav, Cell cell) const;
+
   size_t free_cells() const;
   // Cells of E the ideal state has contaminated now, and the first of them in row-major order.
   size_t ideal_cells(std::optional<Cell>* first = nullptr) const;

@@ -4,6 +4,7 @@
 
 #include "certify/certificate.h"
 #include "certify/internal.h"
+#include "core/number.h"
 #include "core/error.h"
 
 namespace gs::certify {
@@ -82,7 +83,6 @@ class BoundState {
 
 }  // namespace engine
 
-using detail::format_number;
 using detail::parallel_for;
 using detail::point_segment_distance;
 using engine::BoundState;
@@ -134,8 +134,8 @@ struct Certifier::State {
     if (targets == prepared_for) return;
     for (size_t i = 0; i < targets.size(); ++i)
       if (!terrain.height.inside(terrain.geo.cell_of(targets[i])))
-        throw Error("certify", "UAV " + std::to_string(i) + ": waypoint (" + format_number(targets[i].x()) + ", " +
-                                   format_number(targets[i].y()) + ") is off the map");
+        throw Error("certify", "UAV " + std::to_string(i) + ": waypoint (" + shortest(targets[i].x()) + ", " +
+                                   shortest(targets[i].y()) + ") is off the map");
     movers.clear();
     for (size_t i = 0; i < where.size(); ++i)
       if (targets[i] != where[i]) movers.push_back(i);
@@ -164,8 +164,8 @@ Certifier::Certifier(const visibility::DetectionSets& sets, const std::vector<Po
   State& s = *state_;
   for (size_t i = 0; i < start.size(); ++i)
     if (!terrain.height.inside(terrain.geo.cell_of(start[i])))
-      throw Error("certify", "UAV " + std::to_string(i) + ": start (" + format_number(start[i].x()) + ", " +
-                                 format_number(start[i].y()) + ") is off the map");
+      throw Error("certify", "UAV " + std::to_string(i) + ": start (" + shortest(start[i].x()) + ", " +
+                                 shortest(start[i].y()) + ") is off the map");
   s.where = start;
   s.rest.resize(start.size());
   parallel_for(start.size(), options.threads, [&](size_t i) { s.rest[i] = s.rest_at(start[i]); });
@@ -263,6 +263,24 @@ void Certifier::advance(const std::vector<Point2>& targets) {
     s.where[i] = targets[i];
   }
   s.prepared_for.clear();
+}
+
+namespace {
+bool holds(const std::vector<uint32_t>& sorted, Cell c, int cols) {
+  return std::binary_search(sorted.begin(), sorted.end(), static_cast<uint32_t>(c.row) * cols + c.col);
+}
+}  // namespace
+
+bool Certifier::sees_now(size_t uav, Cell cell) const {
+  const State& s = *state_;
+  return uav < s.rest.size() && holds(s.rest[uav], cell, s.cols);
+}
+
+bool Certifier::sees_after(size_t uav, Cell cell) const {
+  const State& s = *state_;
+  if (uav >= s.rest_after.size() || s.prepared_for.empty()) return false;
+  if (s.prepared_for[uav] == s.where[uav]) return holds(s.rest[uav], cell, s.cols);
+  return holds(s.rest_after[uav], cell, s.cols);
 }
 
 size_t Certifier::free_cells() const {

@@ -2,7 +2,6 @@
 // Helpers shared by the files of the certify module; not part of its interface.
 #include <algorithm>
 #include <atomic>
-#include <charconv>
 #include <cmath>
 #include <string>
 #include <thread>
@@ -36,13 +35,6 @@ void parallel_for(size_t count, int threads, F&& f) {
       for (size_t i = next++; i < count; i = next++) f(i);
     });
   for (auto& t : pool) t.join();
-}
-
-// The shortest form that reads back to the same double, locale-free.
-inline std::string format_number(double v) {
-  char buf[32];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return ec == std::errc() ? std::string(buf, end) : std::string("?");
 }
 
 }  // namespace gs::certify::detail

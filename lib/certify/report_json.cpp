@@ -1,21 +1,20 @@
 // The body of gs-certificate/1 (schemas/certificate.schema.json).
 #include "certify/certificate.h"
-#include "certify/internal.h"
+#include "core/number.h"
 #include "certify/report_json.h"
 
 namespace gs::certify {
 
-using detail::format_number;
 
 std::string certificate_summary(const CertificateReport& r, const GeoTransform& geo) {
   std::string s = "certified " + std::to_string(r.certified) + " of " + std::to_string(r.transitions) +
-                  " transitions (tolerance " + format_number(r.tolerance) + " m)";
+                  " transitions (tolerance " + shortest(r.tolerance) + " m)";
   if (!r.failures.empty()) {
     const TransitionFailure& f = r.failures.front();
     s += "; first failure: step " + std::to_string(f.step) + ", wave " + std::to_string(f.wave) + ", " +
          std::to_string(f.cells) + " cells beyond the ideal state, first at cell (" + std::to_string(f.cell.col) +
-         ", " + std::to_string(f.cell.row) + ") = (" + format_number(f.position.x()) + ", " +
-         format_number(f.position.y()) + ")";
+         ", " + std::to_string(f.cell.row) + ") = (" + shortest(f.position.x()) + ", " +
+         shortest(f.position.y()) + ")";
     if (!f.uavs.empty()) {
       s += " near UAV " + std::to_string(f.uavs[0]);
       if (f.uavs.size() > 1) s += " and UAV " + std::to_string(f.uavs[1]);
@@ -24,7 +23,7 @@ std::string certificate_summary(const CertificateReport& r, const GeoTransform& 
   if (r.ideal_final_cells > 0) {
     const Point2 p = geo.cell_centre(*r.ideal_final_cell);
     s += "; the discrete plan leaves " + std::to_string(r.ideal_final_cells) + " cells contaminated, first at (" +
-         format_number(p.x()) + ", " + format_number(p.y()) + ")";
+         shortest(p.x()) + ", " + shortest(p.y()) + ")";
   }
   return s;
 }

@@ -39,6 +39,13 @@ foreach(map corridor corridor-grooves town)
   set_tests_properties(variants_${map} PROPERTIES LABELS pipeline TIMEOUT 1200 FIXTURES_REQUIRED pipeline_${map})
 endforeach()
 
+# The verifier's failure is still real: the corridor's certified plan without one UAV is refused
+# by gs-certify and by gs-verify.
+add_test(NAME pipeline_missing_uav_fails
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/missing_uav_test.sh ${PROJECT_SOURCE_DIR} ${GS_BIN}
+                 ${CMAKE_BINARY_DIR}/pipeline ${CMAKE_BINARY_DIR}/missing-uav corridor)
+set_tests_properties(pipeline_missing_uav_fails PROPERTIES LABELS pipeline FIXTURES_REQUIRED pipeline_corridor)
+
 # The whole chain on Freiburg, the real map: outputs validated, the guarantee verified by replay of
 # the flight log. No golden files (the data is not bundled). Labelled full-size: the sanitizer run
 # of scripts/test leaves it out (it would take most of the CI's time there).

@@ -13,17 +13,21 @@ int main(int argc, char** argv) {
     std::string input, map, output;
     size_t max_cells = gs::kDefaultMaxCells;
     gs::MissionOptions mission;
+    bool no_certify = false;
   } opt;
   const std::vector<std::string>& keys = gs::stage_parameter_keys("assign");
   return gs::run_tool(
       argc, argv,
       {"gs-assign", "Assign UAVs to the poses of each step, minimising total travel time (Hungarian "
-                    "method), and time the synchronised plan.",
+                    "method), certify each transition for every timing of its departure phases (splitting "
+                    "them where it leaks) and time the synchronised plan.",
        "gs-assign poses.json --map maps/corridor/map.json -o plan.json"},
       [&](CLI::App& app) {
         app.add_option("poses", opt.input, "UAV poses per step (gs-poses/1)")->required();
         app.add_option("--map", opt.map, "Map description (gs-map/1): terrain for the clearance")->required();
         gs::add_output_option(app, opt.output, "Team plan (gs-plan/1)");
+        app.add_flag("--no-certify", opt.no_certify,
+                     "Keep the heuristic departure phases unchecked (the plan then carries no certificate)");
         gs::add_max_cells_option(app, opt.max_cells);
         gs::add_mission_options(app, opt.mission, keys);
       },
@@ -31,12 +35,20 @@ int main(int argc, char** argv) {
         gs::PoseSet poses = gs::read_poses_file(opt.input);
         gs::LoadedMap map = gs::load_map(opt.map, opt.max_cells);
         gs::Mission mission = gs::resolve_mission(opt.mission, &map.spec);
-        gs::Plan plan = gs::assign::assign_plan(poses, map.terrain, mission);
+        gs::Plan plan = gs::assign::assign_plan(poses, map.terrain, mission, [&] {
+          gs::assign::AssignOptions o;
+          o.certify = !opt.no_certify;
+          return o;
+        }());
         std::vector<gs::InputRef> inputs = gs::collect_inputs({opt.input}, &map, opt.mission);
         gs::Json doc = gs::make_document("plan", ctx.tool(), gs::mission_to_json(mission, keys), inputs);
         gs::append_body(doc, gs::plan_body(plan));
         gs::write_file_atomically(opt.output, gs::dump_json(doc));
-        ctx.log(std::to_string(plan.team_size) + " UAVs, planned mission time " +
-                gs::shortest(plan.planned_mission_time) + " s");
+        std::string line = std::to_string(plan.team_size) + " UAVs, planned mission time " +
+                           gs::shortest(plan.planned_mission_time) + " s";
+        if (const auto& c = plan.certificate)
+          line += "; " + std::to_string(c->certified) + " of " + std::to_string(c->transitions) +
+                  " transitions certified (" + std::to_string(c->repaired) + " by splitting their departure phases)";
+        ctx.log(line);
       });
 }

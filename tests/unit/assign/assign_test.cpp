@@ -138,8 +138,9 @@ void check_invariants(const gs::PoseSet& poses, const gs::Plan& plan, const gs::
       };
       for (size_t i = 0; i < n; ++i)
         for (size_t k = 0; k < n; ++k)
-          if (plan.uavs[k].phase[s] < plan.uavs[i].phase[s])
+          if (plan.uavs[k].phase[s] < plan.uavs[i].phase[s]) {
             EXPECT_FALSE(would_part(k, i)) << "step " << s << ": " << k << " moves before " << i << " and parts from it";
+          }
       for (size_t i = 0; i < n; ++i) {
         const auto& u = plan.uavs[i];
         bool waits = false;

@@ -221,8 +221,9 @@ TEST(GroupTiming, KeepsTheGroupOnOneBlendAndWithinTheLimits) {
         const double f = (flat(s.position) - a).norm() / (b - a).norm();
         if (fraction < 0) fraction = f;
         EXPECT_NEAR(f, fraction, 1e-9) << "trial " << trial << " uav " << i << " t " << time;
-        if (s.position.x() > 11.5 && s.position.x() < 15.5 && s.position.y() < 30)
+        if (s.position.x() > 11.5 && s.position.x() < 15.5 && s.position.y() < 30) {
           EXPECT_GE(s.position.z(), 8.0 - 1e-9) << "over the ridge with clearance";
+        }
       }
       // Hence no two UAVs are ever farther apart than at the start or at the end.
       for (size_t i = 0; i < n; ++i)
