@@ -39,22 +39,11 @@ class BoundState {
   template <class F>
   void flood(Grid<uint8_t>& contaminated, const std::vector<uint32_t>& lost, F&& reached) {
     const int cols = reachable_.cols, rows = reachable_.rows;
-    auto open = [&](int c, int r) {
-      const size_t i = static_cast<size_t>(r) * cols + c;
-      return reachable_.data[i] && cover_.data[i] == 0 && !contaminated.data[i];
-    };
+    auto open = [&](uint32_t i) { return reachable_.data[i] && cover_.data[i] == 0 && !contaminated.data[i]; };
     stack_.clear();
     for (uint32_t i : lost) {
-      const int c = static_cast<int>(i % cols), r = static_cast<int>(i / cols);
-      if (!open(c, r)) continue;
-      bool touches = false;
-      for (int dr = -1; dr <= 1 && !touches; ++dr)
-        for (int dc = -1; dc <= 1 && !touches; ++dc) {
-          const int nc = c + dc, nr = r + dr;
-          touches = (dc || dr) && nc >= 0 && nr >= 0 && nc < cols && nr < rows &&
-                    contaminated.data[static_cast<size_t>(nr) * cols + nc];
-        }
-      if (!touches) continue;
+      if (!open(i) || !detail::any_neighbour(i, cols, rows, [&](uint32_t j) { return contaminated.data[j] != 0; }))
+        continue;
       contaminated.data[i] = 1;
       reached(i);
       stack_.push_back(i);
@@ -62,16 +51,14 @@ class BoundState {
     while (!stack_.empty()) {
       const uint32_t i = stack_.back();
       stack_.pop_back();
-      const int c = static_cast<int>(i % cols), r = static_cast<int>(i / cols);
-      for (int dr = -1; dr <= 1; ++dr)
-        for (int dc = -1; dc <= 1; ++dc) {
-          const int nc = c + dc, nr = r + dr;
-          if ((!dc && !dr) || nc < 0 || nr < 0 || nc >= cols || nr >= rows || !open(nc, nr)) continue;
-          const uint32_t j = static_cast<uint32_t>(nr) * cols + nc;
+      detail::any_neighbour(i, cols, rows, [&](uint32_t j) {
+        if (open(j)) {
           contaminated.data[j] = 1;
           reached(j);
           stack_.push_back(j);
         }
+        return false;
+      });
     }
   }
 

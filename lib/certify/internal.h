@@ -1,6 +1,7 @@
 #pragma once
 // Helpers shared by the files of the certify module; not part of its interface.
 #include <algorithm>
+#include <cstdint>
 #include <atomic>
 #include <cmath>
 #include <string>
@@ -35,6 +36,21 @@ void parallel_for(size_t count, int threads, F&& f) {
       for (size_t i = next++; i < count; i = next++) f(i);
     });
   for (auto& t : pool) t.join();
+}
+
+// Calls f(j) for the row-major index j of each of the up to eight neighbours of cell i in a
+// cols × rows grid; stops early when f returns true, and returns whether it did.
+template <class F>
+bool any_neighbour(uint32_t i, int cols, int rows, F&& f) {
+  const int c = static_cast<int>(i % static_cast<uint32_t>(cols)), r = static_cast<int>(i / static_cast<uint32_t>(cols));
+  for (int dr = -1; dr <= 1; ++dr)
+    for (int dc = -1; dc <= 1; ++dc) {
+      const int nc = c + dc, nr = r + dr;
+      if ((dc || dr) && nc >= 0 && nr >= 0 && nc < cols && nr < rows &&
+          f(static_cast<uint32_t>(nr) * static_cast<uint32_t>(cols) + static_cast<uint32_t>(nc)))
+        return true;
+    }
+  return false;
 }
 
 }  // namespace gs::certify::detail

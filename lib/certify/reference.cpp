@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "certify/certificate.h"
+#include "certify/internal.h"
 
 namespace gs::certify {
 
@@ -38,16 +39,13 @@ Grid<uint8_t> wave_bound(const visibility::DetectionSets& sets, const Grid<uint8
     while (!stack.empty()) {
       const uint32_t i = stack.back();
       stack.pop_back();
-      const int c = static_cast<int>(i % cols), r = static_cast<int>(i / cols);
-      for (int dr = -1; dr <= 1; ++dr)
-        for (int dc = -1; dc <= 1; ++dc) {
-          const int nc = c + dc, nr = r + dr;
-          if (nc < 0 || nr < 0 || nc >= cols || nr >= rows) continue;
-          const size_t j = static_cast<size_t>(nr) * cols + nc;
-          if (out.data[j] || !e.data[j] || cover.data[j]) continue;
+      detail::any_neighbour(i, cols, rows, [&](uint32_t j) {
+        if (!out.data[j] && e.data[j] && !cover.data[j]) {
           out.data[j] = 1;
-          stack.push_back(static_cast<uint32_t>(j));
+          stack.push_back(j);
         }
+        return false;
+      });
     }
     return out;
   };
