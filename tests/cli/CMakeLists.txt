@@ -36,7 +36,9 @@ foreach(map corridor corridor-grooves town)
   add_test(NAME variants_${map}
            COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/variants_test.sh ${PROJECT_SOURCE_DIR} ${GS_BIN}
                    ${CMAKE_BINARY_DIR}/pipeline ${CMAKE_BINARY_DIR}/variants ${map})
-  set_tests_properties(variants_${map} PROPERTIES LABELS pipeline TIMEOUT 1200 FIXTURES_REQUIRED pipeline_${map})
+  # Labelled variants: the sanitizer run of scripts/test leaves them out (they run gs-fly and gs-verify,
+  # which the pipeline tests already run under the sanitizers; town's variants alone took 277 s there).
+  set_tests_properties(variants_${map} PROPERTIES LABELS "pipeline;variants" TIMEOUT 1200 FIXTURES_REQUIRED pipeline_${map})
 endforeach()
 
 # The verifier's failure is still real: the corridor's certified plan without one UAV is refused
