@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "core/motion.h"
+
 namespace gs::assign {
 namespace {
 
@@ -17,9 +19,7 @@ std::vector<int> compact(std::vector<int> phases) {
 }
 
 double distance_to_leg(const Point2& p, const Point2& a, const Point2& b) {
-  const double dx = b.x() - a.x(), dy = b.y() - a.y(), len2 = dx * dx + dy * dy;
-  const double s = len2 > 0 ? std::clamp(((p.x() - a.x()) * dx + (p.y() - a.y()) * dy) / len2, 0.0, 1.0) : 0.0;
-  return std::hypot(p.x() - (a.x() + s * dx), p.y() - (a.y() + s * dy));
+  return distance_from_reference(p.x(), p.y(), a.x(), a.y(), b.x(), b.y());  // core/motion.h
 }
 
 // The splits of the wave that `f` names, as phase vectors (phases scaled by 2 first, so that a new

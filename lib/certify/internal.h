@@ -9,15 +9,12 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "core/motion.h"
 
 namespace gs::certify::detail {
 
 inline double point_segment_distance(const Point2& p, const Point2& a, const Point2& b) {
-  const double dx = b.x() - a.x(), dy = b.y() - a.y();
-  const double len2 = dx * dx + dy * dy;
-  double s = len2 > 0 ? ((p.x() - a.x()) * dx + (p.y() - a.y()) * dy) / len2 : 0;
-  s = std::clamp(s, 0.0, 1.0);
-  return std::hypot(p.x() - (a.x() + s * dx), p.y() - (a.y() + s * dy));
+  return distance_from_reference(p.x(), p.y(), a.x(), a.y(), b.x(), b.y());  // core/motion.h
 }
 
 // Runs f(0) .. f(count - 1) on `threads` threads (0: one per core).

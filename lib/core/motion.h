@@ -11,6 +11,8 @@
 // length take no time. When the terrain is low enough the transfer is a single horizontal leg
 // followed or preceded by one vertical leg for the difference of z_A and z_B.
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "core/geometry.h"
@@ -26,6 +28,14 @@ namespace gs {
 // (0.075 m at 0.15 m), so a UAV that hovers over a cell centre stays in that cell; gs-fly's
 // tracking error stays below it (flight.json: max_reference_deviation).
 inline constexpr double kProtocolTolerance = 0.07;
+
+// Horizontal distance from (x, y) to the segment (ax, ay)→(bx, by) (a point when the two ends
+// coincide): how far a UAV is from its reference, the measure the protocol's tolerance bounds.
+inline double distance_from_reference(double x, double y, double ax, double ay, double bx, double by) {
+  const double dx = bx - ax, dy = by - ay, len2 = dx * dx + dy * dy;
+  const double s = len2 > 0 ? std::clamp(((x - ax) * dx + (y - ay) * dy) / len2, 0.0, 1.0) : 0.0;
+  return std::hypot(x - (ax + s * dx), y - (ay + s * dy));
+}
 
 // Motion along a straight line of length `distance` from rest to rest with |v| ≤ max_speed and
 // |a| ≤ max_acceleration, accelerating and braking as hard as allowed (a triangle when the line is

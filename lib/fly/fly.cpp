@@ -60,12 +60,6 @@ void validate(const Plan& plan, const FlyOptions& o) {
                             std::to_string(plan.uavs.size()) + " UAVs");
 }
 
-double horizontal_distance_to_segment(double x, double y, const Point3& a, const Point3& b) {
-  const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
-  const double s = len2 > 0 ? std::clamp(((x - a.x) * dx + (y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
-  return std::hypot(x - (a.x + s * dx), y - (a.y + s * dy));
-}
-
 struct Uav {
   QuadState state;
   Transfer transfer;
@@ -215,7 +209,7 @@ FlightResult fly_plan(const Plan& plan, const Terrain25D& terrain, const Mission
         clearance = std::min(clearance, p.z() - terrain_height_at(terrain, p.x(), p.y()));
         // The protocol's tolerance is horizontal distance to the reference segment.
         const Transfer& tr = uavs[i].transfer;
-        max_deviation = std::max(max_deviation, horizontal_distance_to_segment(p.x(), p.y(), tr.from, tr.to));
+        max_deviation = std::max(max_deviation, distance_from_reference(p.x(), p.y(), tr.from.x, tr.from.y, tr.to.x, tr.to.y));
       }
       for (size_t i = 0; i < n; ++i)
         for (size_t j = i + 1; j < n; ++j)
