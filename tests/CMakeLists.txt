@@ -37,3 +37,8 @@ endif()
 add_executable(gs-make-maps ${PROJECT_SOURCE_DIR}/scripts/mapgen/make_maps.cpp)
 target_link_libraries(gs-make-maps PRIVATE opencv_core opencv_imgcodecs)
 set_target_properties(gs-make-maps PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# The seeded generator of maps unlike the bundled ones (tests/cli/terrains_test.sh).
+add_executable(gs-make-terrain ${PROJECT_SOURCE_DIR}/scripts/mapgen/make_terrain.cpp)
+target_link_libraries(gs-make-terrain PRIVATE opencv_core opencv_imgcodecs)
+set_target_properties(gs-make-terrain PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -202,17 +202,34 @@ Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission&
     if (certifier) {
       const std::vector<Point2> from = horizontal_of(where), to = horizontal_of(target);
       if (from != to) {
-        ++certificate.transitions;
-        PhaseRepair repair = certified_phases(*certifier, from, to, phase, static_cast<int>(t));
-        phase = repair.phases;
-        if (repair.failure) {
-          certificate.failed_steps.push_back(static_cast<int>(t));
-        } else {
-          ++certificate.certified;
-          certificate.repaired += repair.repaired;
+        std::vector<char> idle(n);
+        for (size_t i = 0; i < n; ++i) idle[i] = chosen[t][i] < 0;
+        GuardedRepair repair = certified_with_guards(*certifier, from, to, phase, idle, static_cast<int>(t));
+        phase = repair.phases.phases;
+        for (size_t g : repair.guards) {
+          // A guard hovers above its door like a pose there, at the flight height over its ground.
+          const Point2& door = repair.to[g];
+          const Cell cell = terrain.geo.cell_of(door);
+          target[g] = {door.x(), door.y(), double(terrain.height.at(cell.col, cell.row)) + mission.flight_height};
+          transfer[g] = plan_transfer(where[g], target[g], terrain, limits);
+          lockstep[g] = 0;
         }
+        certificate.guards += static_cast<int>(repair.guards.size());
+        // A guard may be a UAV that was to fly ahead, now holding where it is: if it was the only
+        // one to move, nobody moves, as gs-certify will see it.
+        if (repair.to != from) {
+          ++certificate.transitions;
+          if (repair.phases.failure) {
+            certificate.failed_steps.push_back(static_cast<int>(t));
+          } else {
+            ++certificate.certified;
+            certificate.repaired += repair.phases.repaired;
+          }
+        }
+        certifier->advance(repair.to);
+      } else {
+        certifier->advance(to);
       }
-      certifier->advance(to);
     }
     const int phases = n == 0 ? 0 : *std::max_element(phase.begin(), phase.end()) + 1;
     const std::vector<GroupTiming> timing = step_timings(transfer, phase, lockstep);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 
 #include "core/motion.h"
 
@@ -112,6 +113,61 @@ PhaseRepair certified_phases(certify::Certifier& certifier, const std::vector<Po
     if (!best || best_failure->cells >= failure->cells) break;
     current = *best;
     failure = best_failure;
+  }
+  return r;
+}
+
+GuardedRepair certified_with_guards(certify::Certifier& certifier, const std::vector<Point2>& from,
+                                    const std::vector<Point2>& to, const std::vector<int>& phases,
+                                    const std::vector<char>& idle, int step) {
+  GuardedRepair r;
+  r.to = to;
+  r.phases = certified_phases(certifier, from, to, phases, step);
+  std::vector<int> planned = phases;  // the phases before repair, guards in front
+  std::vector<char> free = idle;
+  while (r.phases.failure) {
+    const certify::TransitionFailure& f = *r.phases.failure;
+    // Where to hover: above the door, or where a UAV the failure names leaves from (the guard
+    // keeps its footprint while it flies).
+    std::vector<Point2> places{f.door_position};
+    for (int u : f.uavs) places.push_back(from[static_cast<size_t>(u)]);
+    std::optional<size_t> guard;
+    double best = 0;
+    for (size_t i = 0; i < free.size(); ++i) {
+      if (!free[i]) continue;
+      const double d = std::hypot(from[i].x() - places[0].x(), from[i].y() - places[0].y());
+      if (!guard || d < best) {
+        guard = i;
+        best = d;
+      }
+    }
+    if (!guard) break;
+    free[*guard] = 0;
+    std::vector<int> guarded = planned;
+    for (size_t i = 0; i < guarded.size(); ++i) {
+      const bool is_guard = i == *guard || std::find(r.guards.begin(), r.guards.end(), i) != r.guards.end();
+      guarded[i] = is_guard ? 0 : planned[i] + (r.guards.empty() ? 1 : 0);
+    }
+    guarded = compact(guarded);
+    std::optional<PhaseRepair> kept;
+    std::vector<Point2> kept_to;
+    for (const Point2& place : places) {
+      std::vector<Point2> with_guard = r.to;
+      with_guard[*guard] = place;
+      PhaseRepair tried = certified_phases(certifier, from, with_guard, guarded, step);
+      const size_t leaked = tried.failure ? tried.failure->cells : 0;
+      if (!kept || leaked < (kept->failure ? kept->failure->cells : 0)) {
+        kept = std::move(tried);
+        kept_to = std::move(with_guard);
+      }
+      if (leaked == 0) break;
+    }
+    if (kept->failure && kept->failure->cells >= f.cells) break;
+    r.to = std::move(kept_to);
+    r.phases = std::move(*kept);
+    r.phases.repaired = true;
+    planned = std::move(guarded);
+    r.guards.push_back(*guard);
   }
   return r;
 }

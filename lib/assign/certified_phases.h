@@ -26,4 +26,20 @@ struct PhaseRepair {
 PhaseRepair certified_phases(certify::Certifier& certifier, const std::vector<Point2>& from,
                              const std::vector<Point2>& to, std::vector<int> phases, int step, int rounds = 6);
 
+// Where no order of departures closes a leak, a UAV that has no pose in this step (`idle`) can:
+// it flies, in a wave of its own before every other, to hover above the door the failure names
+// (TransitionFailure::door), or where one of the UAVs it names leaves from, whichever leaks least,
+// and holds the way shut while the others move. Guards are added one at a time, the idle UAV
+// nearest to the door first, each followed by certified_phases(), for as long as each one lowers
+// the leaked cells; a guard that does not is not kept. `to` and the phases of
+// the result are those to fly; `guards` the UAVs sent, in order.
+struct GuardedRepair {
+  PhaseRepair phases;
+  std::vector<Point2> to;
+  std::vector<size_t> guards;
+};
+GuardedRepair certified_with_guards(certify::Certifier& certifier, const std::vector<Point2>& from,
+                                    const std::vector<Point2>& to, const std::vector<int>& phases,
+                                    const std::vector<char>& idle, int step);
+
 }  // namespace gs::assign

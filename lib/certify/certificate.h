@@ -63,6 +63,11 @@ struct TransitionFailure {
   Cell cell;              // the leaked cell first reached (lowest row-major index among them)
   Point2 position;        // its centre, world metres
   std::vector<int> uavs;  // the two flying UAVs of that wave nearest to it (one if only one flew)
+  // Where the leak got in: on the way the contamination took to the first leaked cell it reached,
+  // the first cell, one that lost its cover next to the contamination of the ideal state. A UAV
+  // hovering above it through the transition keeps that way shut.
+  Cell door;
+  Point2 door_position;
 };
 
 struct CertificateReport {

@@ -35,17 +35,23 @@ class BoundState {
   }
   // Contamination flows from `contaminated` into every uncovered cell of E connected to it through
   // uncovered cells of E. Before the call the state was closed except at `lost`, the cells that
-  // have just lost their cover, so the flood starts there. Calls reached(i) for each new cell.
+  // have just lost their cover, so the flood starts there. Calls reached(i, from) for each new
+  // cell, `from` being the contaminated neighbour it was reached from.
+  static constexpr uint32_t kSeed = UINT32_MAX;
   template <class F>
   void flood(Grid<uint8_t>& contaminated, const std::vector<uint32_t>& lost, F&& reached) {
     const int cols = reachable_.cols, rows = reachable_.rows;
     auto open = [&](uint32_t i) { return reachable_.data[i] && cover_.data[i] == 0 && !contaminated.data[i]; };
     stack_.clear();
     for (uint32_t i : lost) {
-      if (!open(i) || !detail::any_neighbour(i, cols, rows, [&](uint32_t j) { return contaminated.data[j] != 0; }))
+      uint32_t source = kSeed;
+      if (!open(i) || !detail::any_neighbour(i, cols, rows, [&](uint32_t j) {
+            source = j;
+            return contaminated.data[j] != 0;
+          }))
         continue;
       contaminated.data[i] = 1;
-      reached(i);
+      reached(i, source);
       stack_.push_back(i);
     }
     while (!stack_.empty()) {
@@ -54,7 +60,7 @@ class BoundState {
       detail::any_neighbour(i, cols, rows, [&](uint32_t j) {
         if (open(j)) {
           contaminated.data[j] = 1;
-          reached(j);
+          reached(j, i);
           stack_.push_back(j);
         }
         return false;
@@ -90,6 +96,8 @@ struct Certifier::State {
   Grid<uint8_t> ideal, bound;
   Grid<int32_t> reached_check;
   Grid<uint8_t> reached_wave;
+  Grid<uint32_t> reached_order;  // valid where reached_check is this check's id
+  Grid<uint32_t> reached_from;   // the contaminated cell it was reached from; likewise
   int32_t checks = 0;
   int waves = 0;
   std::vector<Point2> where;
@@ -109,7 +117,9 @@ struct Certifier::State {
         longest_useful(2 * (s.sensor().sensor_range + o.tolerance)),
         cover(terrain.reachable),
         reached_check(cols, rows, -1),
-        reached_wave(cols, rows, 0) {}
+        reached_wave(cols, rows, 0),
+        reached_order(cols, rows, 0),
+        reached_from(cols, rows, BoundState::kSeed) {}
 
   std::vector<uint32_t> rest_at(const Point2& p) const {
     return seen_from_all(sets, tube_cells(terrain.geo, cols, rows, p, p, options.tolerance));
@@ -174,6 +184,7 @@ std::optional<TransitionFailure> Certifier::check(const std::vector<Point2>& tar
   for (size_t i : s.movers) last_phase = std::max(last_phase, phases[i]);
   const int32_t id = ++s.checks;
   s.bound = s.ideal;
+  uint32_t order = 0;  // the floods' reach order within this check (reached_order)
   for (int p = 0; p <= last_phase; ++p) {
     bool any = false;
     // During the wave its UAVs guarantee only what they see from everywhere along their tubes.
@@ -187,9 +198,11 @@ std::optional<TransitionFailure> Certifier::check(const std::vector<Point2>& tar
     if (!any) continue;
     ++s.waves;
     const uint8_t wave = static_cast<uint8_t>(std::min(p, 255));
-    auto stamp = [&](uint32_t c) {
+    auto stamp = [&](uint32_t c, uint32_t from) {
       s.reached_check.data[c] = id;
       s.reached_wave.data[c] = wave;
+      s.reached_order.data[c] = ++order;
+      s.reached_from.data[c] = from;
     };
     s.cover.flood(s.bound, s.lost, stamp);
     // At its end they hover at their new waypoints.
@@ -210,21 +223,37 @@ std::optional<TransitionFailure> Certifier::check(const std::vector<Point2>& tar
       if (!s.cover.covered(c)) s.lost.push_back(c);
     BoundState::clear_covered(jumped, s.rest_after[i]);
   }
-  s.cover.flood(jumped, s.lost, [](uint32_t) {});
+  s.cover.flood(jumped, s.lost, [](uint32_t, uint32_t) {});
   std::vector<uint32_t> ignored;
   for (size_t i : s.movers) {
     s.cover.remove(s.rest_after[i], ignored);
     s.cover.add(s.rest[i]);
   }
   size_t leaked = 0, first = 0;
+  auto allowed = [&](size_t c) { return jumped.data[c] != 0; };  // the next ideal state
   for (size_t c = 0; c < jumped.size(); ++c)
-    if (s.bound.data[c] && !jumped.data[c] && leaked++ == 0) first = c;
+    if (s.bound.data[c] && !allowed(c) && leaked++ == 0) first = c;
   if (leaked == 0) return std::nullopt;
   TransitionFailure f;
   f.step = step;
   f.cells = leaked;
   f.cell = {static_cast<int>(first % s.cols), static_cast<int>(first / s.cols)};
   f.position = s.terrain.geo.cell_centre(f.cell);
+  // Every leaked cell was reached during this check (none was in the ideal state: those the jump
+  // leaves contaminated are in it, those it clears are covered at the end and cleared in the
+  // bound too). The way in: from the first of them the floods reached, back along the cells the
+  // floods came from to the first that lost its cover next to the ideal state's contamination.
+  size_t entry = first;
+  for (size_t c = 0; c < jumped.size(); ++c)
+    if (s.bound.data[c] && !allowed(c) && s.reached_check.data[c] == id &&
+        s.reached_order.data[c] < s.reached_order.data[entry])
+      entry = c;
+  size_t door = entry;
+  for (uint32_t from = s.reached_from.data[door]; from != BoundState::kSeed && s.reached_check.data[from] == id;
+       from = s.reached_from.data[door])
+    door = from;
+  f.door = {static_cast<int>(door % s.cols), static_cast<int>(door / s.cols)};
+  f.door_position = s.terrain.geo.cell_centre(f.door);
   f.wave = s.reached_check.data[first] == id ? s.reached_wave.data[first] : 0;
   std::vector<std::pair<double, int>> near;
   for (size_t i : s.movers)
@@ -244,7 +273,7 @@ void Certifier::advance(const std::vector<Point2>& targets) {
     s.cover.add(s.rest_after[i]);
   }
   for (size_t i : s.movers) BoundState::clear_covered(s.ideal, s.rest_after[i]);
-  s.cover.flood(s.ideal, s.lost, [](uint32_t) {});
+  s.cover.flood(s.ideal, s.lost, [](uint32_t, uint32_t) {});
   for (size_t i : s.movers) {
     s.rest[i] = std::move(s.rest_after[i]);
     s.where[i] = targets[i];

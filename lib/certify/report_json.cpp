@@ -50,7 +50,9 @@ Json certificate_body(const CertificateReport& r, const GeoTransform& geo) {
                             {"cells", f.cells},
                             {"cell", cell_json(f.cell)},
                             {"position", to_json(f.position)},
-                            {"uavs", f.uavs}});
+                            {"uavs", f.uavs},
+                            {"door", cell_json(f.door)},
+                            {"door_position", to_json(f.door_position)}});
   j["failures"] = failures;
   j["summary"] = certificate_summary(r, geo);
   return j;

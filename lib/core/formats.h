@@ -121,12 +121,14 @@ inline bool flies_in_lockstep(int pose_before, int pose_after) { return pose_bef
 
 // What gs-assign proved of the plan (docs/certificate.md): of `transitions` steps entered by a
 // move, `certified` were certified for every timing the protocol admits with this tolerance, after
-// `repaired` of them had their departure phases split; `failed_steps` lists the others.
+// `repaired` of them had their departure phases split or guards sent (`guards`: idle UAVs sent to
+// hover above the door of a leak for one step); `failed_steps` lists the others.
 struct PlanCertificate {
   double tolerance = 0;  // metres
   int transitions = 0;
   int certified = 0;
   int repaired = 0;
+  int guards = 0;
   std::vector<int> failed_steps;
   size_t ideal_final_cells = 0;  // cells the discrete plan leaves contaminated
 };

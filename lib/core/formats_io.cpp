@@ -244,6 +244,7 @@ Json plan_body(const Plan& p) {
                            {"transitions", c.transitions},
                            {"certified", c.certified},
                            {"repaired", c.repaired},
+                           {"guards", c.guards},
                            {"failed_steps", c.failed_steps},
                            {"ideal_final_cells", c.ideal_final_cells}};
   }
@@ -253,12 +254,13 @@ Json plan_body(const Plan& p) {
 Plan read_plan_body(const JsonView& root) {
   Plan p;
   if (auto c = root.optional("certificate")) {
-    c->only_keys({"tolerance", "transitions", "certified", "repaired", "failed_steps", "ideal_final_cells"});
+    c->only_keys({"tolerance", "transitions", "certified", "repaired", "guards", "failed_steps", "ideal_final_cells"});
     PlanCertificate pc;
     pc.tolerance = (*c)["tolerance"].non_negative();
     pc.transitions = static_cast<int>((*c)["transitions"].integer_in(0, 1 << 30));
     pc.certified = static_cast<int>((*c)["certified"].integer_in(0, pc.transitions));
     pc.repaired = static_cast<int>((*c)["repaired"].integer_in(0, pc.transitions));
+    if (auto g = c->optional("guards")) pc.guards = static_cast<int>(g->integer_in(0, 1 << 30));
     pc.failed_steps = read_array<int>((*c)["failed_steps"], [](const JsonView& v) { return static_cast<int>(v.integer_in(0, 1 << 30)); });
     pc.ideal_final_cells = static_cast<size_t>((*c)["ideal_final_cells"].integer_in(0, 1LL << 40));
     p.certificate = pc;

@@ -9,70 +9,11 @@
 #include <random>
 #include <string>
 
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
+#include "canvas.h"
 
 namespace {
 
-namespace fs = std::filesystem;
-
-// Heights are stored in centimetres in a 16-bit PNG (map.json: scale 0.01); the floor sits at
-// 10 m so that grooves can go below it.
-constexpr double kFloor = 10.0;
-constexpr double kScale = 0.01;
-
-struct MapCanvas {
-  int cols, rows;
-  double resolution;
-  cv::Mat height;  // metres, CV_64F
-  cv::Mat mask;    // BGR: white free, red wall, green vegetation; empty when unused
-
-  MapCanvas(int c, int r, double res, bool with_mask)
-      : cols(c), rows(r), resolution(res), height(r, c, CV_64F, cv::Scalar(kFloor)) {
-    if (with_mask) mask = cv::Mat(r, c, CV_8UC3, cv::Scalar(255, 255, 255));
-  }
-  // Axis-aligned box in metres from the top-left corner: x east, y south.
-  void box(double x0, double y0, double x1, double y1, double h, const cv::Scalar* colour = nullptr) {
-    int c0 = std::max(0, int(std::lround(x0 / resolution))), c1 = std::min(cols, int(std::lround(x1 / resolution)));
-    int r0 = std::max(0, int(std::lround(y0 / resolution))), r1 = std::min(rows, int(std::lround(y1 / resolution)));
-    for (int r = r0; r < r1; ++r)
-      for (int c = c0; c < c1; ++c) {
-        height.at<double>(r, c) = h;
-        if (colour && !mask.empty()) mask.at<cv::Vec3b>(r, c) = cv::Vec3b((*colour)[0], (*colour)[1], (*colour)[2]);
-      }
-  }
-  void noise(std::mt19937& rng, double amplitude) {
-    std::uniform_real_distribution<double> u(-amplitude, amplitude);
-    for (int r = 0; r < rows; ++r)
-      for (int c = 0; c < cols; ++c) height.at<double>(r, c) += u(rng);
-  }
-  void write(const fs::path& dir) const {
-    fs::create_directories(dir);
-    cv::Mat png(rows, cols, CV_16U);
-    for (int r = 0; r < rows; ++r)
-      for (int c = 0; c < cols; ++c)
-        png.at<uint16_t>(r, c) = static_cast<uint16_t>(std::lround(height.at<double>(r, c) / kScale));
-    cv::imwrite((dir / "elevation.png").string(), png);
-    if (!mask.empty()) cv::imwrite((dir / "mask.png").string(), mask);
-  }
-};
-
-const cv::Scalar kRed(0, 0, 255), kGreen(0, 200 + 55, 0);
-
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
-
-std::string mission_json(double sensor_range, double flight_height) {
-  char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "{\n  \"schema\": \"gs-mission/1\",\n  \"flight_height\": %g,\n  \"sensor_range\": %g,\n"
-                "  \"target_height\": 0.2,\n  \"alpha\": 10,\n  \"epsilon\": 4,\n  \"min_hole_area\": 40,\n"
-                "  \"max_speed\": 1.0,\n  \"max_acceleration\": 1.0,\n  \"clearance\": 1.0\n}\n",
-                flight_height, sensor_range);
-  return buf;
-}
+using namespace gs_mapgen;
 
 // A corridor 10 m wide around a 20 m square block, closed at one place by a wall so that the free
 // space is simply connected: a "C" shaped corridor, as in the paper's simple corridor.
@@ -122,25 +63,6 @@ MapCanvas town(std::mt19937& rng) {
       if (hollow(rng)) m.box(x0 + 4, y0 + 4, x1 - 4, y1 - 4, kFloor + jitter(rng) * 0.05);
     }
   return m;
-}
-
-std::string map_json(const std::string& name, const std::string& description, double res, bool mask,
-                     int start_col, int start_row) {
-  std::string s = "{\n  \"schema\": \"gs-map/1\",\n  \"name\": \"" + name + "\",\n  \"description\": \"" +
-                  description + "\",\n  \"elevation\": {\"file\": \"elevation.png\", \"scale\": 0.01, \"offset\": -10},\n";
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "  \"resolution\": %g,\n  \"origin\": [0, 0],\n", res);
-  s += buf;
-  if (mask) {
-    s += "  \"classification\": {\"height_rule\": false, \"grow\": 1, \"border\": 2},\n";
-    s += "  \"mask\": {\"file\": \"mask.png\", \"wall_threshold\": 100, \"vegetation\": true, \"shrub_height\": 0.5},\n";
-  } else {
-    s += "  \"classification\": {\"height_rule\": true, \"wall_height\": 1.0, \"flat_height\": 0.3, \"grow\": 1, \"border\": 2},\n";
-  }
-  std::snprintf(buf, sizeof buf, "  \"start\": {\"col\": %d, \"row\": %d},\n", start_col, start_row);
-  s += buf;
-  s += "  \"mission\": \"mission.json\"\n}\n";
-  return s;
 }
 
 }  // namespace

@@ -48,6 +48,21 @@ add_test(NAME pipeline_missing_uav_fails
                  ${CMAKE_BINARY_DIR}/pipeline ${CMAKE_BINARY_DIR}/missing-uav corridor)
 set_tests_properties(pipeline_missing_uav_fails PROPERTIES LABELS pipeline FIXTURES_REQUIRED pipeline_corridor)
 
+# Maps the planner was not tuned on: 21 seeds of gs-make-terrain (city, forest, terraces; at
+# 0.15 m per cell and at 1–2 m), each planned, certified and flown; a certified plan must verify at
+# three speeds and a plan that does not verify must not be certified (terrains_test.sh). Labelled
+# terrains: the sanitizer run of scripts/test leaves them out, like the flight variants.
+foreach(case "city;0.15;1;2;3;4" "city;1.5;5;6;7" "forest;0.15;1;2;3;4" "forest;2;5;6;7"
+             "terraces;0.15;1;2;3;4" "terraces;1;5;6;7")
+  list(GET case 0 kind)
+  list(GET case 1 res)
+  list(SUBLIST case 2 -1 seeds)
+  add_test(NAME terrains_${kind}_${res}
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/terrains_test.sh ${PROJECT_SOURCE_DIR} ${GS_BIN}
+                   ${CMAKE_BINARY_DIR}/terrains ${kind} ${res} ${seeds})
+  set_tests_properties(terrains_${kind}_${res} PROPERTIES LABELS "pipeline;terrains" TIMEOUT 1800)
+endforeach()
+
 # The whole chain on Freiburg, the real map: outputs validated, the guarantee verified by replay of
 # the flight log. No golden files (the data is not bundled). Labelled full-size: the sanitizer run
 # of scripts/test leaves it out (it would take most of the CI's time there).

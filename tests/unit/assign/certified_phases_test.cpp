@@ -1,5 +1,6 @@
 // certified_phases (lib/assign/certified_phases.h): a transition that leaks for some timing is
-// repaired by splitting its wave, and one that no order of departures can save is reported.
+// repaired by splitting its wave, one that no order of departures can save is reported, and an idle
+// UAV sent to guard the leak's door saves it (certified_with_guards).
 #include <gtest/gtest.h>
 
 #include "assign/certified_phases.h"
@@ -60,6 +61,30 @@ TEST(CertifiedPhases, ASwapThatNoOrderSavesIsReported) {
   EXPECT_EQ(r.failure->step, 9);
   EXPECT_FALSE(r.repaired);
   EXPECT_EQ(r.phases, (std::vector<int>{0, 0, 0}));
+}
+
+TEST(CertifiedPhases, AnIdleUavGuardsTheDoorOfASwap) {
+  Barrier b;
+  visibility::DetectionSets sets(b.terrain, b.sensor);
+  auto certifier = swept_to_barrier(sets);
+  const std::vector<Point2> from = {{4.0, 1.275}, {4.0, 3.525}, {0.6, 2.4}};
+  const std::vector<Point2> to = {{4.0, 3.525}, {4.0, 1.275}, {0.6, 2.4}};
+  // Without an idle UAV the swap stays uncertified, as above.
+  const GuardedRepair alone = certified_with_guards(*certifier, from, to, {0, 0, 0}, {0, 0, 0}, 9);
+  ASSERT_TRUE(alone.phases.failure);
+  EXPECT_TRUE(alone.guards.empty());
+  EXPECT_EQ(alone.to, to);
+  // UAV 2, waiting behind the barrier, holds one side while the other two cross.
+  const GuardedRepair r = certified_with_guards(*certifier, from, to, {0, 0, 0}, {0, 0, 1}, 9);
+  EXPECT_FALSE(r.phases.failure);
+  EXPECT_TRUE(r.phases.repaired);
+  ASSERT_EQ(r.guards, (std::vector<size_t>{2}));
+  EXPECT_NEAR(r.to[2].x(), 4.0, 1.0) << "the guard hovers at the barrier";
+  EXPECT_EQ(r.to[0], to[0]);
+  EXPECT_EQ(r.to[1], to[1]);
+  EXPECT_LT(r.phases.phases[2], std::min(r.phases.phases[0], r.phases.phases[1])) << "the guard is in place first";
+  // The same transition, checked on its own, is certified: nothing rests on the repair's search.
+  EXPECT_FALSE(certifier->check(r.to, r.phases.phases, 9));
 }
 
 }  // namespace
