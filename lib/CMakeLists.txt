@@ -29,5 +29,6 @@ gs_add_module(assign DEPS gs_core gs_certify)
 gs_add_module(fly DEPS gs_core)
 gs_add_module(verify DEPS gs_core gs_visibility)
 gs_add_module(render DEPS gs_core gs_visibility)
-set(GS_ALL_MODULES gs_visibility gs_certify gs_polygonize gs_simplify gs_sweep gs_cover gs_assign gs_fly gs_verify gs_render
+gs_add_module(export DEPS gs_core gs_visibility)
+set(GS_ALL_MODULES gs_visibility gs_certify gs_polygonize gs_simplify gs_sweep gs_cover gs_assign gs_fly gs_verify gs_render gs_export
     PARENT_SCOPE)

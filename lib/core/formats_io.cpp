@@ -364,4 +364,14 @@ Plan read_plan_file(const std::string& path) {
   });
 }
 
+StageOutputs read_stage_outputs(const StageOutputPaths& paths) {
+  StageOutputs out;
+  if (!paths.polygon.empty()) out.polygon = read_polygon_file(paths.polygon);
+  if (!paths.simple.empty()) out.simple = read_simple_file(paths.simple);
+  if (!paths.sweep.empty()) out.sweep = read_sweep_file(paths.sweep);
+  if (!paths.poses.empty()) out.poses = read_poses_file(paths.poses);
+  if (!paths.plan.empty()) out.plan = read_plan_file(paths.plan);
+  return out;
+}
+
 }  // namespace gs

@@ -2,6 +2,9 @@
 // JSON bodies of the exchanged files (the members after the envelope of core/document.h), written
 // and read. Readers check every member they use and reject unknown ones, with a JSON pointer in
 // the message; the JSON Schemas in schemas/ say the same in a form other programs can use.
+#include <optional>
+#include <string>
+
 #include "core/document.h"
 #include "core/formats.h"
 
@@ -36,5 +39,19 @@ SimplePolygon read_simple_file(const std::string& path);
 SweepPlan read_sweep_file(const std::string& path);
 PoseSet read_poses_file(const std::string& path);
 Plan read_plan_file(const std::string& path);
+
+// The stage outputs a tool that takes any of them reads (gs-render, gs-export): each read when
+// its path is not empty.
+struct StageOutputPaths {
+  std::string polygon, simple, sweep, poses, plan;
+};
+struct StageOutputs {
+  std::optional<PolygonWithHoles> polygon;
+  std::optional<SimplePolygon> simple;
+  std::optional<SweepPlan> sweep;
+  std::optional<PoseSet> poses;
+  std::optional<Plan> plan;
+};
+StageOutputs read_stage_outputs(const StageOutputPaths& paths);
 
 }  // namespace gs

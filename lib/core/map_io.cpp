@@ -61,7 +61,7 @@ MapSpec read_map_spec(const std::filesystem::path& map_json) {
   Json doc = read_json_file(map_json);
   JsonView root(doc, map_json.string());
   root.only_keys({"schema", "name", "description", "elevation", "resolution", "origin", "crs",
-                  "classification", "mask", "start", "mission"});
+                  "geographic_origin", "classification", "mask", "start", "mission"});
   std::string schema = root["schema"].string();
   if (schema != "gs-map/1") root["schema"].fail("expected \"gs-map/1\", found \"" + schema + "\"");
   const auto dir = map_json.parent_path();
@@ -78,6 +78,15 @@ MapSpec read_map_spec(const std::filesystem::path& map_json) {
     spec.origin = std::make_pair(p.x(), p.y());
   }
   if (auto c = root.optional("crs")) spec.crs = c->string();
+  if (auto g = root.optional("geographic_origin")) {
+    g->only_keys({"lat", "lon"});
+    const double lat = (*g)["lat"].number(), lon = (*g)["lon"].number();
+    if (lat < -90 || lat > 90) (*g)["lat"].fail("must be between -90 and 90 (degrees)");
+    if (lon < -180 || lon > 180) (*g)["lon"].fail("must be between -180 and 180 (degrees)");
+    // A map with a CRS is already on the earth; two placements could disagree.
+    if (!spec.crs.empty()) g->fail("is for maps without a CRS, but the map has \"crs\"");
+    spec.geographic_origin = MapSpec::GeographicOrigin{lat, lon};
+  }
   if (auto cls = root.optional("classification")) {
     cls->only_keys({"height_rule", "wall_height", "flat_height", "grow", "border"});
     if (auto v = cls->optional("height_rule")) spec.height_classification = v->boolean();
@@ -155,6 +164,8 @@ const std::vector<std::string>& stage_parameter_keys(const std::string& stage) {
       {"fly", {"max_speed", "max_acceleration", "clearance"}},
       {"verify", {"flight_height", "sensor_range", "target_height"}},
       {"render", {"flight_height", "sensor_range", "target_height"}},
+      // gs-export: the motion model (climb points, leg times) and the cleared region's sight.
+      {"export", {"flight_height", "sensor_range", "target_height", "max_speed", "max_acceleration", "clearance"}},
   };
   auto it = table.find(stage);
   if (it == table.end()) throw UsageError("unknown stage \"" + stage + "\"");

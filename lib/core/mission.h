@@ -42,6 +42,12 @@ struct MapSpec {
   std::optional<double> resolution;  // metres per cell; from the GeoTIFF when absent
   std::optional<std::pair<double, double>> origin;  // top-left corner; from the GeoTIFF when absent
   std::string crs;
+  // WGS 84 latitude and longitude (degrees) of world point (0, 0), for a map without a CRS: it
+  // places the map on the earth for gs-export (a local transverse Mercator centred there).
+  struct GeographicOrigin {
+    double lat = 0, lon = 0;
+  };
+  std::optional<GeographicOrigin> geographic_origin;
   // Classification (DESIGN §3)
   bool height_classification = true;
   double wall_height = 1.0;   // metres

@@ -34,20 +34,6 @@ bool has_extension(const std::string& path, std::initializer_list<const char*> e
   return false;
 }
 
-void init_gdal() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    GDALAllRegister();
-    CPLSetErrorHandler(CPLQuietErrorHandler);  // errors are reported by us, once
-  });
-}
-
-std::string gdal_message(const std::string& fallback) {
-  std::string msg = CPLGetLastErrorMsg();
-  CPLErrorReset();
-  return msg.empty() ? fallback : msg;
-}
-
 void check_size(const std::string& path, long long cols, long long rows, size_t max_cells) {
   if (cols <= 0 || rows <= 0) throw Error(path, "raster has no cells");
   if (static_cast<unsigned long long>(cols) * static_cast<unsigned long long>(rows) > max_cells)
@@ -210,6 +196,21 @@ cv::Mat expand_palette(const std::string& path, const GdalHandle& h, const GDALC
 
 }  // namespace
 
+void init_gdal() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    GDALAllRegister();
+    CPLSetErrorHandler(CPLQuietErrorHandler);  // errors are reported by us, once
+  });
+}
+
+std::string gdal_message(const std::string& fallback) {
+  std::string msg = CPLGetLastErrorMsg();
+  CPLErrorReset();
+  return msg.empty() ? fallback : msg;
+}
+
+
 Grid<float> read_height_raster(const std::string& path, RasterInfo* info, size_t max_cells) {
   RasterInfo local;
   RasterInfo& meta = info ? *info : local;
@@ -300,7 +301,8 @@ cv::Mat read_rgb_raster(const std::string& path, size_t max_cells) {
 namespace {
 
 template <class T>
-void write_geotiff(const std::string& path, const Grid<T>& grid, const GeoTransform& geo, GDALDataType type) {
+void write_geotiff(const std::string& path, const Grid<T>& grid, const GeoTransform& geo, GDALDataType type,
+                   const RasterStyle& style) {
   init_gdal();
   AtomicFile file(path);
   GDALDriver* driver = GetGDALDriverManager()->GetDriverByName("GTiff");
@@ -316,7 +318,19 @@ void write_geotiff(const std::string& path, const Grid<T>& grid, const GeoTransf
     OGRSpatialReference srs;
     if (srs.SetFromUserInput(geo.crs.c_str()) == OGRERR_NONE) ds->SetSpatialRef(&srs);
   }
-  CPLErr err = ds->GetRasterBand(1)->RasterIO(GF_Write, 0, 0, grid.cols, grid.rows,
+  GDALRasterBand* band = ds->GetRasterBand(1);
+  if (!style.description.empty()) band->SetDescription(style.description.c_str());
+  if (style.no_data) band->SetNoDataValue(*style.no_data);
+  if (!style.classes.empty()) {
+    GDALColorTable colours;
+    for (const RasterClass& c : style.classes) {
+      const GDALColorEntry e{c.r, c.g, c.b, 255};
+      colours.SetColorEntry(c.value, &e);
+      band->SetMetadataItem(("CLASS_" + std::to_string(c.value)).c_str(), c.name.c_str());
+    }
+    band->SetColorTable(&colours);
+  }
+  CPLErr err = band->RasterIO(GF_Write, 0, 0, grid.cols, grid.rows,
                                               const_cast<T*>(grid.data.data()), grid.cols, grid.rows,
                                               type, 0, 0);
   GDALClose(ds);
@@ -326,12 +340,14 @@ void write_geotiff(const std::string& path, const Grid<T>& grid, const GeoTransf
 
 }  // namespace
 
-void write_geotiff_u8(const std::string& path, const Grid<uint8_t>& grid, const GeoTransform& geo) {
-  write_geotiff(path, grid, geo, GDT_Byte);
+void write_geotiff_u8(const std::string& path, const Grid<uint8_t>& grid, const GeoTransform& geo,
+                      const RasterStyle& style) {
+  write_geotiff(path, grid, geo, GDT_Byte, style);
 }
 
-void write_geotiff_u16(const std::string& path, const Grid<uint16_t>& grid, const GeoTransform& geo) {
-  write_geotiff(path, grid, geo, GDT_UInt16);
+void write_geotiff_u16(const std::string& path, const Grid<uint16_t>& grid, const GeoTransform& geo,
+                       const RasterStyle& style) {
+  write_geotiff(path, grid, geo, GDT_UInt16, style);
 }
 
 void write_png(const std::string& path, const cv::Mat& image) {

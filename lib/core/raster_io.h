@@ -2,7 +2,9 @@
 // Raster files: elevation and class masks in (PNG 8/16-bit through OpenCV, GeoTIFF through GDAL),
 // rasters out (GeoTIFF keeping the georeferencing, or PNG), every write atomic.
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -11,6 +13,11 @@
 
 namespace gs {
 
+// GDAL's drivers registered once, with its own error printing off: errors reach the user once, as
+// our gs::Error (for every module that calls GDAL: rasters here, vector layers in export/).
+void init_gdal();
+// GDAL's last error message (then cleared), or `fallback` when it has none.
+std::string gdal_message(const std::string& fallback);
 
 struct RasterInfo {
   int cols = 0, rows = 0, bands = 0;
@@ -29,9 +36,25 @@ Grid<float> read_height_raster(const std::string& path, RasterInfo* info,
 // to the colours of its RGB or grey colour table.
 cv::Mat read_rgb_raster(const std::string& path, size_t max_cells = kDefaultMaxCells);
 
-// Single-band 8-bit GeoTIFF with the given georeferencing.
-void write_geotiff_u8(const std::string& path, const Grid<uint8_t>& grid, const GeoTransform& geo);
-void write_geotiff_u16(const std::string& path, const Grid<uint16_t>& grid, const GeoTransform& geo);
+// What a GIS shows of a raster's band: its description, the value that stands for "no data", and
+// for a class raster the name and colour of each value (a colour table in the file, and the names
+// as band metadata CLASS_<value>, both inside the GeoTIFF: no .aux.xml beside it).
+struct RasterClass {
+  int value = 0;
+  std::string name;
+  uint8_t r = 0, g = 0, b = 0;
+};
+struct RasterStyle {
+  std::string description;
+  std::optional<double> no_data;
+  std::vector<RasterClass> classes;
+};
+
+// Single-band 8-bit (16-bit) GeoTIFF with the given georeferencing.
+void write_geotiff_u8(const std::string& path, const Grid<uint8_t>& grid, const GeoTransform& geo,
+                      const RasterStyle& style = {});
+void write_geotiff_u16(const std::string& path, const Grid<uint16_t>& grid, const GeoTransform& geo,
+                       const RasterStyle& style = {});
 // PNG through OpenCV (BGR or grey Mat), atomically.
 void write_png(const std::string& path, const cv::Mat& image);
 

@@ -52,6 +52,8 @@ LoadedMap load_map(const std::filesystem::path& map_json, size_t max_cells) {
     // NaN is how the reader marks no data (a NaN cell or the band's NoData value).
     if (std::isnan(raw.data[i])) {
       t.height.data[i] = raw.data[i];
+      if (m.no_data.size() == 0) m.no_data = Grid<uint8_t>(raw.cols, raw.rows, 0);
+      m.no_data.data[i] = 1;
       ++m.no_data_cells;
       continue;
     }

@@ -41,6 +41,7 @@ struct LoadedMap {
   // Cells without data (NaN, or the GeoTIFF band's NoData value): walls, given the map's highest
   // height in terrain.height so that sight and transfers treat them conservatively.
   size_t no_data_cells = 0;
+  Grid<uint8_t> no_data;  // 1 for those cells; empty when there are none
 };
 
 // Reads map.json, its rasters, classifies and finds E. Throws gs::Error on any bad input.

@@ -1,7 +1,7 @@
 # Command-line, schema, golden and end-to-end tests. They run the built tools as a user would.
 find_program(DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 set(GS_BIN ${CMAKE_BINARY_DIR}/bin)
-set(GS_TOOLS gs-polygonize gs-simplify gs-sweep gs-cover gs-assign gs-certify gs-fly gs-verify gs-render gs-params)
+set(GS_TOOLS gs-polygonize gs-simplify gs-sweep gs-cover gs-assign gs-certify gs-fly gs-verify gs-render gs-export gs-params)
 
 add_test(NAME cli_bad_inputs
          COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_cases.py ${GS_BIN}
@@ -54,7 +54,7 @@ set_tests_properties(pipeline_missing_uav_fails PROPERTIES LABELS pipeline FIXTU
 add_test(NAME pipeline_freiburg
          COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/pipeline_test.sh ${PROJECT_SOURCE_DIR} ${GS_BIN}
                  ${CMAKE_BINARY_DIR}/pipeline freiburg --no-golden)
-set_tests_properties(pipeline_freiburg PROPERTIES LABELS "pipeline;full-size" TIMEOUT 1800)
+set_tests_properties(pipeline_freiburg PROPERTIES LABELS "pipeline;full-size" TIMEOUT 1800 FIXTURES_SETUP pipeline_freiburg)
 
 # The 2.5D effect of the paper's Fig. 4 on the outputs the pipeline tests just made: with
 # identical parameters the grooves hide cells from the line's own poses, so corridor-grooves needs
@@ -84,3 +84,16 @@ add_test(NAME cli_incremental
          COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/incremental_test.py ${PROJECT_SOURCE_DIR} ${GS_BIN}
                  ${CMAKE_BINARY_DIR}/incremental)
 set_tests_properties(cli_incremental PROPERTIES LABELS "cli;incremental" TIMEOUT 600)
+
+# gs-export's files of each pipeline run, read back as QGIS and QGroundControl would (GDAL/OGR, no
+# export library): GeoPackage and GeoJSON over free.tif, one .plan and .waypoints per UAV decoded
+# onto the plan within 1 cm.
+add_executable(test_export_outputs export_outputs_test.cpp)
+target_link_libraries(test_export_outputs PRIVATE gs_testing GTest::gtest_main)
+foreach(map corridor corridor-grooves town freiburg)
+  add_test(NAME export_${map} COMMAND test_export_outputs)
+  set_tests_properties(export_${map} PROPERTIES
+                       ENVIRONMENT "GS_EXPORT_OUT=${CMAKE_BINARY_DIR}/pipeline/${map};GS_EXPORT_NAME=${map}"
+                       FIXTURES_REQUIRED pipeline_${map} LABELS "pipeline;export")
+endforeach()
+set_tests_properties(export_freiburg PROPERTIES LABELS "pipeline;export;full-size")

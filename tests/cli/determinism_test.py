@@ -27,6 +27,9 @@ def chain(out: pathlib.Path, threads: int) -> None:
         ["gs-fly", "plan.json", "--map", MAP, "-o", "flight.json", "--log", "flight.csv"],
         ["gs-verify", "flight.csv", "--map", MAP, "-o", "verify.json"],
         ["gs-verify", "plan.json", "--map", MAP, "-o", "verify-plan.json"],
+        ["gs-export", "--map", MAP, "--polygon", "polygon.json", "--simple", "simple.json", "--sweep", "sweep.json",
+         "--poses", "poses.json", "--plan", "plan.json", "--geojson", "gis", "--missions", "missions",
+         "-o", "corridor.gpkg"],
         # The GIF animation is left out: it alone would take longer than everything else here.
         ["gs-render", "--map", MAP, "--polygon", "polygon.json", "--simple", "simple.json", "--sweep", "sweep.json",
          "--poses", "poses.json", "--plan", "plan.json", "--flight-log", "flight.csv", "-o", "pictures"],

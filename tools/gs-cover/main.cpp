@@ -1,5 +1,6 @@
 // gs-cover: sweep lines + elevation → UAV poses whose 2.5D detection sets cover every line.
 #include "core/cli.h"
+#include "core/crs.h"
 #include "core/formats_io.h"
 #include "core/limits.h"
 #include "core/map_io.h"
@@ -40,8 +41,15 @@ int main(int argc, char** argv) {
         std::vector<gs::InputRef> inputs = gs::collect_inputs({opt.input}, &map, opt.mission);
         gs::Json doc = gs::make_document("poses", ctx.tool(), gs::mission_to_json(mission, keys), inputs);
         gs::append_body(doc, gs::poses_body(poses));
-        if (!opt.coverage.empty())
-          gs::write_geotiff_u16(opt.coverage, gs::cover::coverage_counts(map.terrain, poses, mission), map.terrain.geo);
+        if (!opt.coverage.empty()) {
+          // Cells without elevation data are NoData (65535; the counts saturate there, far above
+          // any real plan's: Freiburg's most seen cell counts fewer than 100 poses).
+          gs::Grid<uint16_t> counts = gs::cover::coverage_counts(map.terrain, poses, mission);
+          for (size_t i = 0; i < map.no_data.size(); ++i)
+            if (map.no_data.data[i]) counts.data[i] = 65535;
+          gs::write_geotiff_u16(opt.coverage, counts, gs::output_georeference(map.spec, map.terrain.geo),
+                                {"poses over all steps whose detection set contains the cell", 65535, {}});
+        }
         gs::write_file_atomically(opt.output, gs::dump_json(doc));
         ctx.log("team size " + std::to_string(poses.team_size) + " over " + std::to_string(poses.steps.size()) +
                 " steps");

@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
       {"gs-params", "Print the mission parameters a stage would use (JSON on standard output).",
        "gs-params sweep --map maps/corridor/map.json --mission maps/corridor/mission.json"},
       [&](CLI::App& app) {
-        app.add_option("stage", opt.stage, "polygonize, simplify, sweep, cover, assign, certify, fly, verify or render")
+        app.add_option("stage", opt.stage, "polygonize, simplify, sweep, cover, assign, certify, fly, verify, render or export")
             ->required();
         app.add_option("--map", opt.map, "Map description (gs-map/1), for its default mission");
         std::vector<std::string> all;

@@ -1,5 +1,6 @@
 // gs-polygonize: elevation map → reachable free space → alpha-shape polygon with holes.
 #include "core/cli.h"
+#include "core/crs.h"
 #include "core/formats_io.h"
 #include "core/limits.h"
 #include "core/map_io.h"
@@ -7,6 +8,10 @@
 #include "core/raster_io.h"
 #include "core/terrain.h"
 #include "polygonize/polygonize.h"
+
+namespace {
+constexpr uint8_t kNoData = 255;  // free.tif's value for cells without elevation data
+}  // namespace
 
 int main(int argc, char** argv) {
   struct {
@@ -25,7 +30,7 @@ int main(int argc, char** argv) {
         gs::add_output_option(app, opt.output, "Polygon file (gs-polygon/1)");
         app.add_option("--free-space", opt.free_space,
                        "Also write the free-space raster (GeoTIFF: 0 not traversable, 1 traversable but "
-                       "unreachable, 2 reachable)");
+                       "unreachable, 2 reachable, 255 no elevation data = NoData; named and coloured classes)");
         gs::add_max_cells_option(app, opt.max_cells);
         gs::add_mission_options(app, opt.mission, keys);
       },
@@ -49,7 +54,16 @@ int main(int argc, char** argv) {
           gs::Grid<uint8_t> raster(map.terrain.terrain.cols, map.terrain.terrain.rows, 0);
           for (size_t i = 0; i < raster.size(); ++i)
             raster.data[i] = map.terrain.reachable.data[i] ? 2 : gs::traversable(map.terrain.terrain.data[i]) ? 1 : 0;
-          gs::write_geotiff_u8(opt.free_space, raster, map.terrain.geo);
+          // Cells without elevation data are walls to every stage; here they keep their own value.
+          for (size_t i = 0; i < map.no_data.size(); ++i)
+            if (map.no_data.data[i]) raster.data[i] = kNoData;
+          gs::write_geotiff_u8(opt.free_space, raster, gs::output_georeference(map.spec, map.terrain.geo),
+                               {"free space (DESIGN section 3)",
+                                kNoData,
+                                {{0, "not traversable", 90, 90, 90},
+                                 {1, "traversable, unreachable", 200, 170, 90},
+                                 {2, "reachable free space (E)", 120, 200, 120},
+                                 {kNoData, "no elevation data", 0, 0, 0}}});
         }
         gs::write_file_atomically(opt.output, gs::dump_json(doc));
         ctx.log(std::to_string(polygon.outer.size()) + " outer vertices, " + std::to_string(polygon.holes.size()) +

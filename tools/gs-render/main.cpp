@@ -12,7 +12,8 @@
 
 int main(int argc, char** argv) {
   struct {
-    std::string map, polygon, simple, sweep, poses, plan, flight, output;
+    std::string map, flight, output;
+    gs::StageOutputPaths inputs;
     int contamination_frames = 9;
     bool animation = false;
     size_t max_cells = gs::kDefaultMaxCells;
@@ -26,11 +27,11 @@ int main(int argc, char** argv) {
        "--plan plan.json --flight-log flight.csv --animation -o pictures"},
       [&](CLI::App& app) {
         app.add_option("--map", opt.map, "Map description (gs-map/1)")->required();
-        app.add_option("--polygon", opt.polygon, "Free-space polygon (gs-polygon/1): rings drawn on map.png");
-        app.add_option("--simple", opt.simple, "Simplified, bridged polygon (gs-simple/1): rings and bridges on map.png");
-        app.add_option("--sweep", opt.sweep, "Sweep schedule (gs-sweep/1) → sweep.png");
-        app.add_option("--poses", opt.poses, "UAV poses (gs-poses/1) → poses.png");
-        app.add_option("--plan", opt.plan, "Team plan (gs-plan/1) → trajectories.png, contamination.png");
+        app.add_option("--polygon", opt.inputs.polygon, "Free-space polygon (gs-polygon/1): rings drawn on map.png");
+        app.add_option("--simple", opt.inputs.simple, "Simplified, bridged polygon (gs-simple/1): rings and bridges on map.png");
+        app.add_option("--sweep", opt.inputs.sweep, "Sweep schedule (gs-sweep/1) → sweep.png");
+        app.add_option("--poses", opt.inputs.poses, "UAV poses (gs-poses/1) → poses.png");
+        app.add_option("--plan", opt.inputs.plan, "Team plan (gs-plan/1) → trajectories.png, contamination.png");
         app.add_option("--flight-log", opt.flight, "Flight log CSV of gs-fly → trajectories.png, contamination.png");
         app.add_option("--contamination-frames", opt.contamination_frames, "Snapshots in contamination.png")
             ->check(CLI::Range(1, 36));
@@ -40,20 +41,11 @@ int main(int argc, char** argv) {
         gs::add_mission_options(app, opt.mission, keys);
       },
       [&](gs::ToolContext& ctx) {
-        if (opt.animation && opt.plan.empty() && opt.flight.empty())
+        if (opt.animation && opt.inputs.plan.empty() && opt.flight.empty())
           throw gs::UsageError("--animation needs --plan or --flight-log");
         gs::LoadedMap map = gs::load_map(opt.map, opt.max_cells);
-        std::optional<gs::PolygonWithHoles> polygon;
-        std::optional<gs::SimplePolygon> simple;
-        std::optional<gs::SweepPlan> sweep;
-        std::optional<gs::PoseSet> poses;
-        std::optional<gs::Plan> plan;
+        const gs::StageOutputs in = gs::read_stage_outputs(opt.inputs);
         std::optional<std::vector<gs::FlightSample>> flight;
-        if (!opt.polygon.empty()) polygon = gs::read_polygon_file(opt.polygon);
-        if (!opt.simple.empty()) simple = gs::read_simple_file(opt.simple);
-        if (!opt.sweep.empty()) sweep = gs::read_sweep_file(opt.sweep);
-        if (!opt.poses.empty()) poses = gs::read_poses_file(opt.poses);
-        if (!opt.plan.empty()) plan = gs::read_plan_file(opt.plan);
         if (!opt.flight.empty()) {
           flight = gs::read_flight_log(opt.flight);
           if (flight->empty()) throw gs::Error(opt.flight, "the flight log has no samples");
@@ -63,11 +55,11 @@ int main(int argc, char** argv) {
         scene.terrain = &map.terrain;
         scene.map_name = map.spec.name;
         scene.mission = gs::resolve_mission(opt.mission, &map.spec);
-        scene.polygon = polygon ? &*polygon : nullptr;
-        scene.simple = simple ? &*simple : nullptr;
-        scene.sweep = sweep ? &*sweep : nullptr;
-        scene.poses = poses ? &*poses : nullptr;
-        scene.plan = plan ? &*plan : nullptr;
+        scene.polygon = in.polygon ? &*in.polygon : nullptr;
+        scene.simple = in.simple ? &*in.simple : nullptr;
+        scene.sweep = in.sweep ? &*in.sweep : nullptr;
+        scene.poses = in.poses ? &*in.poses : nullptr;
+        scene.plan = in.plan ? &*in.plan : nullptr;
         scene.flight = flight ? &*flight : nullptr;
         gs::render::RenderOptions options;
         options.contamination_frames = opt.contamination_frames;
