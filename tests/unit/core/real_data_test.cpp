@@ -10,6 +10,7 @@
 #include "core/json_io.h"
 #include "core/raster_io.h"
 #include "core/terrain.h"
+#include "testing/gdal_dataset.h"
 #include "testing/geotiff_writer.h"
 #include "testing/scratch.h"
 #include "testing/tools.h"
@@ -93,9 +94,20 @@ TEST(RealData, PolygonizeLeavesNoDataOutOfTheFreeSpaceAndCountsIt) {
   ASSERT_EQ(classes.size(), static_cast<size_t>(kCols) * kRows);
   for (int r = 0; r < kRows; ++r)
     for (int c = 0; c < kCols; ++c)
-      if (in_triangle(c, r) || is_nan_cell(c, r))
+      if (is_nan_cell(c, r))
+        EXPECT_EQ(classes[static_cast<size_t>(r) * kCols + c], 255) << c << ", " << r;  // no data: NoData
+      else if (in_triangle(c, r))
         EXPECT_EQ(classes[static_cast<size_t>(r) * kCols + c], 0) << c << ", " << r;  // not traversable
   EXPECT_EQ(classes[static_cast<size_t>(25) * kCols + 5], 2);  // the start is reachable
+  // A GIS shows the classes by name and colour, and no data as no data.
+  testing::Dataset ds = testing::open_dataset(free);
+  GDALRasterBand* band = ds->GetRasterBand(1);
+  int has_no_data = 0;
+  EXPECT_EQ(band->GetNoDataValue(&has_no_data), 255);
+  EXPECT_TRUE(has_no_data);
+  ASSERT_NE(band->GetColorTable(), nullptr);
+  EXPECT_STREQ(band->GetMetadataItem("CLASS_2"), "reachable free space (E)");
+  EXPECT_STREQ(band->GetMetadataItem("CLASS_255"), "no elevation data");
 }
 
 TEST(RealData, GeographicCrsIsRefusedWithTheLocalUtmZone) {
