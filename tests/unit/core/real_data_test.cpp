@@ -94,10 +94,11 @@ TEST(RealData, PolygonizeLeavesNoDataOutOfTheFreeSpaceAndCountsIt) {
   ASSERT_EQ(classes.size(), static_cast<size_t>(kCols) * kRows);
   for (int r = 0; r < kRows; ++r)
     for (int c = 0; c < kCols; ++c)
-      if (is_nan_cell(c, r))
+      if (in_triangle(c, r) || is_nan_cell(c, r)) {
         EXPECT_EQ(classes[static_cast<size_t>(r) * kCols + c], 255) << c << ", " << r;  // no data: NoData
-      else if (in_triangle(c, r))
-        EXPECT_EQ(classes[static_cast<size_t>(r) * kCols + c], 0) << c << ", " << r;  // not traversable
+      }
+  // Their neighbours are walls grown from them (not traversable), not no data.
+  EXPECT_EQ(classes[static_cast<size_t>(20) * kCols + 12], 0);
   EXPECT_EQ(classes[static_cast<size_t>(25) * kCols + 5], 2);  // the start is reachable
   // A GIS shows the classes by name and colour, and no data as no data.
   testing::Dataset ds = testing::open_dataset(free);
