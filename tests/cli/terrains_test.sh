@@ -6,7 +6,8 @@
 #   - the chain runs to a plan, a flight and a verdict (a tool may refuse the map with one line);
 #   - a plan gs-certify certifies keeps the guarantee: its flight verifies by replay, and so do its
 #     flights at half and at double the speed (other timings of the same protocol);
-#   - a plan whose flight does not verify was not certified: never a silently unsafe plan.
+#   - a plan whose flight does not verify was not certified: never a silently unsafe plan;
+#   - every JSON output, the certificate's failures included, is valid against its schema.
 # Prints one line per map (team, mission time, certificate, verdicts); docs/RESULTS.md counts them.
 set -euo pipefail
 src=$1 bin=$2 work=$3 kind=$4 res=$5
@@ -52,6 +53,8 @@ for seed in "$@"; do
     fi
     [ $certified = yes ] || break  # an uncertified plan is flown once: it is already refused
   done
+  # Every output against its schema, failures (doors) included.
+  /usr/bin/python3 scripts/validate-json "$out"/*.json >/dev/null
   /usr/bin/python3 - "$name" "$out" "$certified" "$verdicts" <<'PY'
 import json, sys
 name, out, certified, verdicts = sys.argv[1:5]
