@@ -42,3 +42,9 @@ set_target_properties(gs-make-maps PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_B
 add_executable(gs-make-terrain ${PROJECT_SOURCE_DIR}/scripts/mapgen/make_terrain.cpp)
 target_link_libraries(gs-make-terrain PRIVATE opencv_core opencv_imgcodecs)
 set_target_properties(gs-make-terrain PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# Elevation data as users bring it, from a generated map: GeoTIFF DSMs with NoData, in degrees,
+# as a palette (tests/cli/real_dsm_test.sh).
+add_executable(gs-make-dsm-case ${CMAKE_CURRENT_SOURCE_DIR}/cli/make_dsm_case.cpp)
+target_link_libraries(gs-make-dsm-case PRIVATE gs_testing)
+set_target_properties(gs-make-dsm-case PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -59,8 +59,14 @@ std::string header_problem(const std::string& line) {
 
 }  // namespace
 
-std::string flight_log_csv(const std::vector<FlightSample>& samples) {
-  std::string out = std::string(kFlightLogHeader) + "\n";
+std::string flight_log_csv(const std::vector<FlightSample>& samples, const std::vector<InputRef>& inputs) {
+  std::string out;
+  if (!inputs.empty()) {
+    Json list = Json::array();
+    for (const auto& in : inputs) list.push_back({{"name", in.name}, {"sha256", in.sha256}});
+    out = kFlightLogProvenance + list.dump() + "\n";
+  }
+  out += std::string(kFlightLogHeader) + "\n";
   out.reserve(samples.size() * 120);
   for (const auto& s : samples) {
     append_number(out, s.t);
@@ -75,13 +81,43 @@ std::string flight_log_csv(const std::vector<FlightSample>& samples) {
   return out;
 }
 
-std::vector<FlightSample> parse_flight_log(std::istream& in, const std::string& name) {
+// The provenance line: a JSON array of {"name", "sha256"} after kFlightLogProvenance.
+std::vector<InputRef> parse_provenance(const std::string& line, const std::string& name) {
+  const std::string where = name + ": line 1";
+  const std::string prefix = kFlightLogProvenance;
+  if (line.rfind(prefix, 0) != 0)
+    throw Error(where, "a comment line must be the log's provenance, \"" + prefix + "[...]\"");
+  Json list;
+  try {
+    list = Json::parse(line.substr(prefix.size()));
+  } catch (const Json::exception&) {
+    throw Error(where, "the provenance is not a JSON array of inputs");
+  }
+  std::vector<InputRef> out;
+  if (!list.is_array()) throw Error(where, "the provenance is not a JSON array of inputs");
+  for (const auto& item : list) {
+    if (!item.is_object() || item.size() != 2 || !item.contains("name") || !item.contains("sha256") ||
+        !item["name"].is_string() || !item["sha256"].is_string())
+      throw Error(where, "each input of the provenance must be {\"name\": ..., \"sha256\": ...}");
+    out.push_back({item["name"].get<std::string>(), item["sha256"].get<std::string>()});
+  }
+  return out;
+}
+
+std::vector<FlightSample> parse_flight_log(std::istream& in, const std::string& name, std::vector<InputRef>* inputs) {
   std::string line;
   if (!std::getline(in, line)) throw Error(name, "empty file (expected the header " + std::string(kFlightLogHeader) + ")");
   if (!line.empty() && line.back() == '\r') line.pop_back();
-  if (line != kFlightLogHeader) throw Error(name, "line 1: " + header_problem(line));
-  std::vector<FlightSample> samples;
   size_t number = 1, blank = 0;
+  if (!line.empty() && line[0] == '#') {
+    std::vector<InputRef> recorded = parse_provenance(line, name);
+    if (inputs) *inputs = std::move(recorded);
+    if (!std::getline(in, line)) throw Error(name, "no header after the provenance line");
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    number = 2;
+  }
+  if (line != kFlightLogHeader) throw Error(name, "line " + std::to_string(number) + ": " + header_problem(line));
+  std::vector<FlightSample> samples;
   while (std::getline(in, line)) {
     ++number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -119,9 +155,55 @@ std::vector<FlightSample> parse_flight_log(std::istream& in, const std::string& 
   return samples;
 }
 
-std::vector<FlightSample> read_flight_log(const std::string& path) {
+std::vector<FlightSample> read_flight_log(const std::string& path, std::vector<InputRef>* inputs) {
   std::ifstream in = open_input_file(path);
-  return parse_flight_log(in, path);
+  return parse_flight_log(in, path, inputs);
+}
+
+std::vector<FlightSample> thin_flight_log(const std::vector<FlightSample>& samples, double tolerance, size_t max_gap) {
+  if (!(tolerance > 0) || samples.empty()) return samples;
+  int most = -1;
+  for (const auto& s : samples) most = std::max(most, s.uav);
+  // Indices into `samples`, per UAV, in time order.
+  std::vector<std::vector<size_t>> rows(static_cast<size_t>(most + 1));
+  for (size_t i = 0; i < samples.size(); ++i) rows[static_cast<size_t>(samples[i].uav)].push_back(i);
+  std::vector<char> keep(samples.size(), 0);
+  const double tol2 = tolerance * tolerance;
+  auto off_line = [&](const FlightSample& a, const FlightSample& b, const FlightSample& m) {
+    const double span = b.t - a.t;
+    const double f = span > 0 ? (m.t - a.t) / span : 0;
+    const double dx = a.position.x + f * (b.position.x - a.position.x) - m.position.x;
+    const double dy = a.position.y + f * (b.position.y - a.position.y) - m.position.y;
+    const double dz = a.position.z + f * (b.position.z - a.position.z) - m.position.z;
+    return dx * dx + dy * dy + dz * dz > tol2;
+  };
+  for (const auto& r : rows) {
+    if (r.empty()) continue;
+    keep[r.front()] = keep[r.back()] = 1;
+    for (size_t k = 1; k < r.size(); ++k) {
+      const FlightSample &prev = samples[r[k - 1]], &cur = samples[r[k]];
+      if (prev.step != cur.step || prev.waiting != cur.waiting) keep[r[k - 1]] = keep[r[k]] = 1;
+    }
+    // Greedy: from the last kept sample, reach as far as every sample in between stays on the line.
+    size_t anchor = 0;
+    for (size_t k = 1; k < r.size(); ++k) {
+      bool fits = !keep[r[k - 1]] || k - 1 == anchor;
+      if (fits && k - anchor <= max_gap) {
+        for (size_t m = anchor + 1; m < k && fits; ++m) fits = !off_line(samples[r[anchor]], samples[r[k]], samples[r[m]]);
+      } else {
+        fits = false;
+      }
+      if (!fits) {
+        // The sample before k ends the segment (a change point already kept ends it too).
+        keep[r[k - 1]] = 1;
+        anchor = k - 1;
+      }
+    }
+  }
+  std::vector<FlightSample> out;
+  for (size_t i = 0; i < samples.size(); ++i)
+    if (keep[i]) out.push_back(samples[i]);
+  return out;
 }
 
 std::vector<std::vector<FlightSample>> trajectories(const std::vector<FlightSample>& samples) {

@@ -17,6 +17,10 @@ inline constexpr size_t kDefaultMaxPolygonVertices = 1'000'000;
 // Vertices of the bridged polygon gs-sweep reads: its tables grow with the square of this.
 inline constexpr size_t kDefaultMaxSweepVertices = 2'000;
 
+// The farthest the sensor model (visibility's ray table) reaches, in cells: check_mission_for_map
+// (map_io.h) turns it into metres at the map's resolution.
+inline constexpr double kMaxSensorRangeCells = 250;
+
 // Throws gs::Error("<file>: <n> vertices exceed the limit of <limit> (see --max-vertices)").
 void check_vertex_limit(const std::string& file, size_t vertices, size_t limit);
 

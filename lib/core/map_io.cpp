@@ -1,7 +1,13 @@
 #include "core/map_io.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
 #include "core/cli.h"
 #include "core/error.h"
+#include "core/number.h"
 
 namespace gs {
 namespace {
@@ -25,9 +31,9 @@ const std::vector<MissionParameter>& mission_parameters() {
       {"flight_height", &Mission::flight_height, "m", "UAV height above the ground (h_r)"},
       {"sensor_range", &Mission::sensor_range, "m", "horizontal detection range (s_range)"},
       {"target_height", &Mission::target_height, "m", "height of a target's top (h_t)"},
-      {"alpha", &Mission::alpha, "cells^2", "alpha-shape parameter, a squared radius"},
-      {"epsilon", &Mission::epsilon, "cells", "Douglas-Peucker tolerance"},
-      {"min_hole_area", &Mission::min_hole_area, "cells^2", "smaller holes are dropped"},
+      {"alpha", &Mission::alpha, "m^2", "alpha-shape parameter, a squared radius"},
+      {"epsilon", &Mission::epsilon, "m", "Douglas-Peucker tolerance"},
+      {"min_hole_area", &Mission::min_hole_area, "m^2", "smaller holes are dropped"},
       {"line_step", &Mission::line_step, "m", "max distance between consecutive lines; 0 = s_range/2"},
       {"cover_margin", &Mission::cover_margin, "m", "poses cover cells within s_range minus this"},
       {"cover_band", &Mission::cover_band, "m", "half-width of the band beside a line that must be seen too"},
@@ -43,7 +49,11 @@ Mission read_mission_file(const std::filesystem::path& path, Mission base) {
   JsonView root(doc, path.string());
   root.expect_object();
   std::string schema = root["schema"].string();
-  if (schema != "gs-mission/1") root["schema"].fail("expected \"gs-mission/1\", found \"" + schema + "\"");
+  if (schema == "gs-mission/1")
+    root["schema"].fail("gs-mission/1 gave alpha, epsilon and min_hole_area in cells; gs-mission/2 takes m², m "
+                        "and m²: multiply epsilon by the cell size and the two areas by its square "
+                        "(scripts/upgrade-map MAP.json converts a map and its mission)");
+  if (schema != "gs-mission/2") root["schema"].fail("expected \"gs-mission/2\", found \"" + schema + "\"");
   for (auto it = doc.begin(); it != doc.end(); ++it) {
     if (it.key() == "schema" || it.key() == "description") continue;
     const MissionParameter* found = nullptr;
@@ -63,7 +73,10 @@ MapSpec read_map_spec(const std::filesystem::path& map_json) {
   root.only_keys({"schema", "name", "description", "elevation", "resolution", "origin", "crs",
                   "geographic_origin", "classification", "mask", "start", "mission"});
   std::string schema = root["schema"].string();
-  if (schema != "gs-map/1") root["schema"].fail("expected \"gs-map/1\", found \"" + schema + "\"");
+  if (schema == "gs-map/1")
+    root["schema"].fail("gs-map/1 gave classification grow and border in cells; gs-map/2 takes metres: multiply "
+                        "them by the cell size (scripts/upgrade-map MAP.json converts a map and its mission)");
+  if (schema != "gs-map/2") root["schema"].fail("expected \"gs-map/2\", found \"" + schema + "\"");
   const auto dir = map_json.parent_path();
   MapSpec spec;
   spec.name = root["name"].string();
@@ -92,8 +105,8 @@ MapSpec read_map_spec(const std::filesystem::path& map_json) {
     if (auto v = cls->optional("height_rule")) spec.height_classification = v->boolean();
     if (auto v = cls->optional("wall_height")) spec.wall_height = v->positive();
     if (auto v = cls->optional("flat_height")) spec.flat_height = v->positive();
-    if (auto v = cls->optional("grow")) spec.grow_obstacles = static_cast<int>(v->integer_in(0, 1000000));
-    if (auto v = cls->optional("border")) spec.border = static_cast<int>(v->integer_in(0, 1000000));
+    if (auto v = cls->optional("grow")) spec.grow_m = v->non_negative();
+    if (auto v = cls->optional("border")) spec.border_m = v->non_negative();
   }
   if (auto mask = root.optional("mask")) {
     mask->only_keys({"file", "wall_threshold", "vegetation", "shrub_height"});
@@ -114,7 +127,7 @@ MapSpec read_map_spec(const std::filesystem::path& map_json) {
 }
 
 void add_mission_options(CLI::App& app, MissionOptions& options, const std::vector<std::string>& keys) {
-  app.add_option("--mission", options.mission_file, "Mission parameters file (gs-mission/1)")
+  app.add_option("--mission", options.mission_file, "Mission parameters file (gs-mission/2)")
       ->check(CLI::ExistingFile);
   for (const auto& p : mission_parameters()) {
     bool wanted = false;
@@ -178,6 +191,56 @@ Json mission_to_json(const Mission& m, const std::vector<std::string>& keys) {
     for (const auto& k : keys)
       if (k == p.key) j[p.key] = m.*(p.member);
   return j;
+}
+
+double cells_from_area(double area_m2, double resolution) {
+  const double cells = area_m2 / (resolution * resolution);
+  // The inputs are decimal: 0.4 m² at 0.2 m is meant as 10 cells², not as the 9.999999999999998
+  // that binary division gives, which would flip the alpha shape's ties.
+  const double whole = std::round(cells);
+  return std::abs(cells - whole) <= 1e-9 * std::max(1.0, whole) ? whole : cells;
+}
+
+int cells_at_least(double length_m, double resolution) {
+  const double cells = length_m / resolution;
+  const double whole = std::round(cells);
+  if (std::abs(cells - whole) <= 1e-9 * std::max(1.0, whole)) return static_cast<int>(whole);
+  return static_cast<int>(std::ceil(cells));
+}
+
+double alpha_in_cells(const Mission& m, double resolution) { return cells_from_area(m.alpha, resolution); }
+
+void check_mission_for_map(const Mission& m, double resolution, const std::vector<std::string>& keys) {
+  auto reads = [&](const char* key) { return std::find(keys.begin(), keys.end(), key) != keys.end(); };
+  const std::string at = " at " + shortest(resolution) + " m per cell";
+  // Cell counts in the messages to three decimals ("266.667 cells", not 266.66666666666669), and
+  // lengths computed from the resolution to six digits (0.02 m², not 0.020000000000000004).
+  auto cells_text = [](double v) { return shortest(std::round(v * 1000) / 1000); };
+  auto derived = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    return shortest(std::strtod(buf, nullptr));
+  };
+  if (reads("alpha") && !(alpha_in_cells(m, resolution) > 0.5))
+    throw Error("alpha", shortest(m.alpha) + " m² is " + cells_text(alpha_in_cells(m, resolution)) + " cells²" + at +
+                             "; the alpha shape needs more than 0.5 cells² (" +
+                             derived(0.5 * resolution * resolution) + " m²)");
+  if (reads("sensor_range")) {
+    const double cells = m.sensor_range / resolution;
+    if (cells > kMaxSensorRangeCells)
+      throw Error("sensor_range", shortest(m.sensor_range) + " m is " + cells_text(cells) + " cells" + at +
+                                      "; the sensor model reaches at most " + shortest(kMaxSensorRangeCells) +
+                                      " cells (" + derived(kMaxSensorRangeCells * resolution) + " m)");
+    if (cells < 1)
+      throw Error("sensor_range", shortest(m.sensor_range) + " m is less than one cell" + at +
+                                      "; a pose would see only its own cell");
+  }
+  if (reads("cover_margin") && reads("sensor_range") && !(m.cover_margin < m.sensor_range))
+    throw Error("cover_margin", shortest(m.cover_margin) + " m leaves nothing of sensor_range " +
+                                    shortest(m.sensor_range) + " m: it must be smaller");
+  if (reads("target_height") && reads("flight_height") && !(m.target_height < m.flight_height))
+    throw Error("target_height", shortest(m.target_height) + " m is not below flight_height " +
+                                     shortest(m.flight_height) + " m");
 }
 
 }  // namespace gs

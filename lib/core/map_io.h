@@ -1,5 +1,5 @@
 #pragma once
-// map.json (gs-map/1) and mission files (gs-mission/1), and the mission options every tool shares.
+// map.json (gs-map/2) and mission files (gs-mission/2), and the mission options every tool shares.
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "core/json_io.h"
+#include "core/limits.h"
 #include "core/mission.h"
 
 namespace gs {
@@ -38,6 +39,17 @@ Mission resolve_mission(const MissionOptions& options, const MapSpec* map);
 // The mission parameters each stage reads: "polygonize", "simplify", "sweep", "cover", "assign",
 // "fly", "verify", "render". The one list tools and Makefile.pipeline (through gs-params) use.
 const std::vector<std::string>& stage_parameter_keys(const std::string& stage);
+
+// Lengths and areas of the inputs in whole or fractional cells at `resolution` metres per cell.
+// A value within 1e-9 of a whole number of cells is that number (decimal inputs, binary doubles).
+double cells_from_area(double area_m2, double resolution);
+int cells_at_least(double length_m, double resolution);  // rounded up
+double alpha_in_cells(const Mission& m, double resolution);
+
+// Refuses, with one line that names the parameter, values of the parameters in `keys` that
+// cannot work at the map's resolution (docs/formats.md, Limits): every tool that reads a map
+// calls it before it starts its work, and gs-params --map before the first stage.
+void check_mission_for_map(const Mission& m, double resolution, const std::vector<std::string>& keys);
 
 Json mission_to_json(const Mission& m, const std::vector<std::string>& keys);
 // The files a resolved mission came from, for an output's "inputs": the map's mission file, then

@@ -1,6 +1,8 @@
 #pragma once
-// Mission parameters (gs-mission/1) and map description (gs-map/1). Defaults are documented in
-// docs/formats.md and in schemas/mission.schema.json.
+// Mission parameters (gs-mission/2) and map description (gs-map/2). Every length is in metres and
+// every area in m²; the raster algorithms' cell counts are derived once, at loading, from the
+// map's resolution (map_io.h: alpha_in_cells, cells_at_least). Defaults are documented in
+// docs/formats.md and in schemas/mission.schema.json and map.schema.json.
 #include <optional>
 #include <string>
 
@@ -14,9 +16,10 @@ struct Mission {
   double sensor_range = 4.2;    // s_range: horizontal detection range, metres
   double target_height = 0.2;   // h_t: height of a target's top above the ground, metres
   // Polygons
-  double alpha = 10.0;          // alpha shape parameter, a squared radius, in cells²
-  double epsilon = 10.0;        // Douglas–Peucker tolerance, in cells
-  double min_hole_area = 40.0;  // holes with a smaller area are dropped, in cells²
+  // The defaults are the authors' Freiburg values (10 cells², 10 cells, 40 cells² at 0.15 m).
+  double alpha = 0.225;         // alpha shape parameter, a squared radius, m²
+  double epsilon = 1.5;         // Douglas–Peucker tolerance, metres
+  double min_hole_area = 0.9;   // holes with a smaller area are dropped, m²
   // Sweep
   double line_step = 0;         // δ: max Hausdorff distance between consecutive lines, metres;
                                 // 0 = sensor_range / 2
@@ -52,8 +55,12 @@ struct MapSpec {
   bool height_classification = true;
   double wall_height = 1.0;   // metres
   double flat_height = 0.3;   // metres
-  int grow_obstacles = 1;     // cells
-  int border = 2;             // cells around the image that count as wall
+  double grow_m = 0.15;       // metres by which non-traversable cells are grown
+  double border_m = 0.3;      // metres around the image that count as wall
+  // The same two in whole cells: set by load_map from the resolution (cells_at_least), or directly
+  // by code that classifies a raster of its own.
+  int grow_obstacles = 1;
+  int border = 2;
   // Class mask
   std::string mask_path;      // empty: none
   int mask_wall_threshold = 100;  // a cell is wall unless R, G and B are all > threshold

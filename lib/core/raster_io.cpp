@@ -211,21 +211,10 @@ std::string gdal_message(const std::string& fallback) {
 }
 
 
-Grid<float> read_height_raster(const std::string& path, RasterInfo* info, size_t max_cells) {
-  RasterInfo local;
-  RasterInfo& meta = info ? *info : local;
-  if (has_extension(path, {".png"})) {
-    cv::Mat image = read_with_opencv(path, cv::IMREAD_ANYDEPTH | cv::IMREAD_GRAYSCALE, max_cells);
-    if (image.depth() != CV_8U && image.depth() != CV_16U)
-      throw Error(path, "PNG must be 8 or 16 bits per sample");
-    Grid<float> grid(image.cols, image.rows);
-    for (int r = 0; r < image.rows; ++r)
-      for (int c = 0; c < image.cols; ++c)
-        grid.at(c, r) = image.depth() == CV_8U ? image.at<uint8_t>(r, c) : image.at<uint16_t>(r, c);
-    meta = RasterInfo{image.cols, image.rows, 1, false, {}};
-    return grid;
-  }
-  GdalHandle h = open_with_gdal(path, max_cells);
+// What a GeoTIFF's header says of its grid and CRS, refusing what read_height_raster refuses of
+// it (rotated, non-square, south-up, geographic).
+static RasterInfo geotiff_header(const std::string& path, const GdalHandle& h) {
+  RasterInfo meta;
   int cols = h.ds->GetRasterXSize(), rows = h.ds->GetRasterYSize();
   meta.cols = cols;
   meta.rows = rows;
@@ -247,6 +236,34 @@ Grid<float> read_height_raster(const std::string& path, RasterInfo* info, size_t
     if (srs->IsGeographic()) refuse_geographic(path, *srs, meta.has_geotransform ? gt : nullptr, cols, rows);
     meta.geo.crs = crs_text(*srs);
   }
+  return meta;
+}
+
+RasterInfo read_height_raster_info(const std::string& path, size_t max_cells) {
+  if (has_extension(path, {".png"})) {
+    require_file(path);
+    return RasterInfo{};  // a PNG carries no georeferencing (its size is not needed here)
+  }
+  return geotiff_header(path, open_with_gdal(path, max_cells));
+}
+
+Grid<float> read_height_raster(const std::string& path, RasterInfo* info, size_t max_cells) {
+  RasterInfo local;
+  RasterInfo& meta = info ? *info : local;
+  if (has_extension(path, {".png"})) {
+    cv::Mat image = read_with_opencv(path, cv::IMREAD_ANYDEPTH | cv::IMREAD_GRAYSCALE, max_cells);
+    if (image.depth() != CV_8U && image.depth() != CV_16U)
+      throw Error(path, "PNG must be 8 or 16 bits per sample");
+    Grid<float> grid(image.cols, image.rows);
+    for (int r = 0; r < image.rows; ++r)
+      for (int c = 0; c < image.cols; ++c)
+        grid.at(c, r) = image.depth() == CV_8U ? image.at<uint8_t>(r, c) : image.at<uint16_t>(r, c);
+    meta = RasterInfo{image.cols, image.rows, 1, false, {}};
+    return grid;
+  }
+  GdalHandle h = open_with_gdal(path, max_cells);
+  meta = geotiff_header(path, h);
+  const int cols = meta.cols, rows = meta.rows;
   CPLErrorReset();
   GDALRasterBand* band = h.ds->GetRasterBand(1);
   if (band->GetColorInterpretation() == GCI_PaletteIndex || band->GetColorTable())

@@ -32,6 +32,9 @@ struct RasterInfo {
 // goes into info->geo.crs as "EPSG:n", or as one-line WKT when it has no such code.
 Grid<float> read_height_raster(const std::string& path, RasterInfo* info,
                                size_t max_cells = kDefaultMaxCells);
+// The same file's georeferencing and CRS from its header alone, without reading the cells
+// (cols/rows are 0 for a PNG).
+RasterInfo read_height_raster_info(const std::string& path, size_t max_cells = kDefaultMaxCells);
 // An 8-bit colour image as CV_8UC3 in R, G, B order (alpha dropped); a palette band is expanded
 // to the colours of its RGB or grey colour table.
 cv::Mat read_rgb_raster(const std::string& path, size_t max_cells = kDefaultMaxCells);

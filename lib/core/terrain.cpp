@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "core/formats_io.h"
 #include "core/map_io.h"
 #include "core/number.h"
 #include "core/raster_io.h"
@@ -44,6 +45,8 @@ LoadedMap load_map(const std::filesystem::path& map_json, size_t max_cells) {
     geo.origin_y = m.spec.origin->second;
   }
   if (!m.spec.crs.empty()) geo.crs = m.spec.crs;
+  m.spec.grow_obstacles = cells_at_least(m.spec.grow_m, geo.resolution);
+  m.spec.border = cells_at_least(m.spec.border_m, geo.resolution);
   Terrain25D& t = m.terrain;
   t.geo = geo;
   t.shrub_height = m.spec.shrub_height;
@@ -98,6 +101,22 @@ std::vector<InputRef> collect_inputs(const std::vector<std::string>& files, cons
   if (map) inputs.insert(inputs.end(), map->inputs.begin(), map->inputs.end());
   for (const auto& f : mission_sources(mission, map ? &map->spec : nullptr)) inputs.push_back(input_ref(f));
   return inputs;
+}
+
+void check_document_map(const std::string& path, const std::string& kind, const LoadedMap& map) {
+  const Json doc = read_document(path, kind);
+  check_made_from_map(path, recorded_inputs(JsonView(doc, path)), map.inputs);
+}
+
+void check_stage_outputs_map(const StageOutputPaths& paths, const LoadedMap& map) {
+  if (!paths.poses.empty()) check_document_map(paths.poses, "poses", map);
+  if (!paths.plan.empty()) check_document_map(paths.plan, "plan", map);
+}
+
+Mission resolve_mission(const MissionOptions& options, const LoadedMap& map, const std::vector<std::string>& keys) {
+  Mission m = resolve_mission(options, &map.spec);
+  check_mission_for_map(m, map.terrain.geo.resolution, keys);
+  return m;
 }
 
 }  // namespace gs

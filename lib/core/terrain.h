@@ -48,6 +48,18 @@ struct LoadedMap {
 // No-data cells become walls (see LoadedMap::no_data_cells); other non-finite heights are refused.
 LoadedMap load_map(const std::filesystem::path& map_json, size_t max_cells = 0 /* 0: default */);
 
+struct StageOutputPaths;
+
+// Refuses (check_made_from_map) a gs-<kind> document at `path` that was made from another map.
+void check_document_map(const std::string& path, const std::string& kind, const LoadedMap& map);
+// The same for those of gs-render's and gs-export's inputs that were made from a map (poses, plan).
+void check_stage_outputs_map(const StageOutputPaths& paths, const LoadedMap& map);
+
+// The mission a tool runs with (resolve_mission: defaults, the map's mission, --mission, flags),
+// checked against the map's resolution for the parameters in `keys` (check_mission_for_map), so
+// that a value that cannot work is refused before the tool starts its work.
+Mission resolve_mission(const MissionOptions& options, const LoadedMap& map, const std::vector<std::string>& keys);
+
 // Throws gs::Error("<what> (x, y) lies outside the elevation raster, which spans x a to b, y c
 // to d") unless world point (x, y) is finite and inside the raster of `terrain`.
 void require_on_raster(const Terrain25D& terrain, double x, double y, const std::string& what);

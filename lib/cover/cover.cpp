@@ -74,8 +74,8 @@ CoverOptions with_mission(CoverOptions options, const Mission& mission, double r
   options.swept_ends = 2 * mission.delta();
   options.swept_line = 2 * mission.delta();
   options.unseen_cells = true;
-  // Douglas–Peucker moves the boundary by at most epsilon cells: one cell more covers the rest.
-  options.extension = (mission.epsilon + 1) * resolution;
+  // Douglas–Peucker moves the boundary by at most epsilon: one cell more covers the rest.
+  options.extension = mission.epsilon + resolution;
   return options;
 }
 

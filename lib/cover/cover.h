@@ -99,7 +99,7 @@ struct CoverOptions {
 
 // The options the pipeline uses: margin = mission.cover_margin, band = mission.cover_band,
 // swept_ends = swept_line = 2δ (mission.delta()),
-// extension = (epsilon + 1) cells (Douglas–Peucker moves the boundary by at most epsilon cells;
+// extension = epsilon + one cell (Douglas–Peucker moves the boundary by at most epsilon;
 // a longer extension, s_range, broke town's guarantee: it ran lines along walls and past bridge
 // ends and changed the assignment for the worse).
 CoverOptions with_mission(CoverOptions options, const Mission& mission, double resolution);

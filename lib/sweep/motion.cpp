@@ -61,8 +61,11 @@ std::vector<std::vector<Polyline>> discretise(const Family& family, double delta
     const double h = step_distance(out.back(), lines, tolerance);
     if (h > delta) {
       if (next - t < 1e-12)
+        // A jump no finer step removes: the family is not continuous there. What the user can
+        // change is the line step (a jump within it is one step) or the polygon's detail.
         throw Error("sweep motion: the lines of " + where + " jump by " + shortest(h) + " m at t = " +
-                    shortest(t) + " (line step " + shortest(delta) + " m)");
+                    shortest(t) + ", more than line_step " + shortest(delta) + " m allows; give line_step " +
+                    shortest(std::ceil(h * 10) / 10) + " m or more, or a larger epsilon to simplify the polygon there");
       dt = (next - t) * std::clamp(target / h, 0.05, 0.5);
       continue;
     }

@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "core/error.h"
+#include "core/limits.h"
 #include "core/number.h"
 
 namespace gs::visibility {
@@ -100,9 +101,9 @@ RayTable::RayTable(double sensor_range, double resolution) {
     throw Error("visibility: sensor range must be a finite number ≥ 0, got " +
                 shortest(sensor_range) + " m");
   double r = sensor_range / resolution;
-  if (r > 250)
-    throw Error("visibility: sensor range of " + std::to_string(r) +
-                " cells is beyond the supported 250 cells");
+  if (r > kMaxSensorRangeCells)
+    throw Error("visibility: sensor range of " + shortest(r) + " cells is beyond the supported " +
+                shortest(kMaxSensorRangeCells) + " cells");
   range_cells2 = r * r + 1e-9;
   radius = static_cast<int>(std::floor(std::sqrt(range_cells2)));
   const int side = 2 * radius + 1;

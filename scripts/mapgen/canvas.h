@@ -90,33 +90,46 @@ inline std::string shortest_text(double v) {
   return buf;
 }
 
+// A length or area computed from a resolution, as a person writes it: 10 · 0.2² is 0.4, not the
+// 0.4000000000000001 that binary arithmetic gives.
+inline std::string decimal_text(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.12g", v);
+  return shortest_text(std::strtod(buf, nullptr));
+}
+
 inline void write_text(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
 }
 
-inline std::string mission_json(double sensor_range, double flight_height) {
+// The bundled maps' mission: alpha 10 cells², epsilon 4 cells and holes under 40 cells² dropped,
+// written in metres at the map's resolution.
+inline std::string mission_json(double sensor_range, double flight_height, double res) {
   char buf[512];
   std::snprintf(buf, sizeof buf,
-                "{\n  \"schema\": \"gs-mission/1\",\n  \"flight_height\": %g,\n  \"sensor_range\": %g,\n"
-                "  \"target_height\": 0.2,\n  \"alpha\": 10,\n  \"epsilon\": 4,\n  \"min_hole_area\": 40,\n"
+                "{\n  \"schema\": \"gs-mission/2\",\n  \"flight_height\": %g,\n  \"sensor_range\": %g,\n"
+                "  \"target_height\": 0.2,\n  \"alpha\": %s,\n  \"epsilon\": %s,\n  \"min_hole_area\": %s,\n"
                 "  \"max_speed\": 1.0,\n  \"max_acceleration\": 1.0,\n  \"clearance\": 1.0\n}\n",
-                flight_height, sensor_range);
+                flight_height, sensor_range, decimal_text(10 * res * res).c_str(), decimal_text(4 * res).c_str(),
+                decimal_text(40 * res * res).c_str());
   return buf;
 }
 
 inline std::string map_json(const std::string& name, const std::string& description, double res, bool mask,
                      int start_col, int start_row) {
-  std::string s = "{\n  \"schema\": \"gs-map/1\",\n  \"name\": \"" + name + "\",\n  \"description\": \"" +
+  std::string s = "{\n  \"schema\": \"gs-map/2\",\n  \"name\": \"" + name + "\",\n  \"description\": \"" +
                   description + "\",\n  \"elevation\": {\"file\": \"elevation.png\", \"scale\": 0.01, \"offset\": -10},\n";
   char buf[256];
   std::snprintf(buf, sizeof buf, "  \"resolution\": %g,\n  \"origin\": [0, 0],\n", res);
   s += buf;
   if (mask) {
-    s += "  \"classification\": {\"height_rule\": false, \"grow\": 1, \"border\": 2},\n";
+    s += "  \"classification\": {\"height_rule\": false, \"grow\": " + decimal_text(res) + ", \"border\": " +
+         decimal_text(2 * res) + "},\n";
     s += "  \"mask\": {\"file\": \"mask.png\", \"wall_threshold\": 100, \"vegetation\": true, \"shrub_height\": 0.5},\n";
   } else {
-    s += "  \"classification\": {\"height_rule\": true, \"wall_height\": 1.0, \"flat_height\": 0.3, \"grow\": 1, \"border\": 2},\n";
+    s += "  \"classification\": {\"height_rule\": true, \"wall_height\": 1.0, \"flat_height\": 0.3, \"grow\": " +
+         decimal_text(res) + ", \"border\": " + decimal_text(2 * res) + "},\n";
   }
   std::snprintf(buf, sizeof buf, "  \"start\": {\"col\": %d, \"row\": %d},\n", start_col, start_row);
   s += buf;

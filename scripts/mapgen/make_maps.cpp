@@ -91,21 +91,21 @@ int main(int argc, char** argv) {
     corridor(false, rng).write(out / "corridor");
     write_text(out / "corridor" / "map.json",
                map_json("corridor", "A C-shaped corridor 10 m wide around a 20 m square block", 0.2, true, 25, 25));
-    write_text(out / "corridor" / "mission.json", mission_json(4.2, 6.0));
+    write_text(out / "corridor" / "mission.json", mission_json(4.2, 6.0, 0.2));
   }
   {
     std::mt19937 rng(20130506);
     corridor(true, rng).write(out / "corridor-grooves");
     write_text(out / "corridor-grooves" / "map.json",
                map_json("corridor-grooves", "The corridor with 0.6 m wide, 1 m deep grooves across it", 0.2, true, 40, 40));
-    write_text(out / "corridor-grooves" / "mission.json", mission_json(4.2, 6.0));
+    write_text(out / "corridor-grooves" / "mission.json", mission_json(4.2, 6.0, 0.2));
   }
   {
     std::mt19937 rng(4242);
     town(rng).write(out / "town");
     write_text(out / "town" / "map.json",
                map_json("town", "An artificial town: blocks of several heights, streets, closed courtyards", 0.25, false, 8, 8));
-    write_text(out / "town" / "mission.json", mission_json(4.2, 6.0));
+    write_text(out / "town" / "mission.json", mission_json(4.2, 6.0, 0.25));
   }
   return 0;
 }

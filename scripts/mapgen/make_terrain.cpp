@@ -149,18 +149,18 @@ MapCanvas terraces(std::mt19937& rng, const Scale& s) {
   return m;
 }
 
-// Freiburg's mission (maps/freiburg/mission.json) in metres, converted to this resolution's cells:
-// alpha 0.225 m² (10 cells² at 0.15 m) but at least 2 cells² (below that the alpha shape of the
-// grid falls apart into single cells), epsilon 1.5 m, holes under 0.9 m² dropped.
+// Freiburg's mission (maps/freiburg/mission.json), its metres kept: alpha 0.225 m² (10 cells² at
+// 0.15 m) but at least 2 cells² (below that the alpha shape of the grid falls apart into single
+// cells), epsilon 1.5 m, holes under 0.9 m² dropped.
 std::string terrain_mission(double res) {
   char buf[512];
   std::snprintf(buf, sizeof buf,
-                "{\n  \"schema\": \"gs-mission/1\",\n"
+                "{\n  \"schema\": \"gs-mission/2\",\n"
                 "  \"description\": \"Freiburg's mission in metres at %g m per cell\",\n"
                 "  \"flight_height\": 6,\n  \"sensor_range\": 4.2,\n  \"target_height\": 0.2,\n"
                 "  \"alpha\": %.6g,\n  \"epsilon\": %.6g,\n  \"min_hole_area\": %.6g,\n"
                 "  \"max_speed\": 1.0,\n  \"max_acceleration\": 1.0,\n  \"clearance\": 1.0\n}\n",
-                res, std::max(0.225 / (res * res), 2.0), 1.5 / res, 0.9 / (res * res));
+                res, std::max(0.225, 2 * res * res), 1.5, 0.9);
   return buf;
 }
 
@@ -169,13 +169,14 @@ std::string terrain_map(const std::string& name, const std::string& description,
   const int start = int(std::lround(plaza(Scale{res}) / 2 / res));
   char buf[1024];
   std::string classification =
-      mask ? "  \"classification\": {\"height_rule\": false, \"grow\": 1, \"border\": 2},\n"
+      mask ? "  \"classification\": {\"height_rule\": false, \"grow\": " + decimal_text(res) + ", \"border\": " +
+                 decimal_text(2 * res) + "},\n"
              "  \"mask\": {\"file\": \"mask.png\", \"wall_threshold\": 100, \"vegetation\": true, \"shrub_height\": " +
                  shortest_text(shrub_height) + "},\n"
-           : "  \"classification\": {\"height_rule\": true, \"wall_height\": 1.0, \"flat_height\": 0.3, \"grow\": 1, "
-             "\"border\": 2},\n";
+           : "  \"classification\": {\"height_rule\": true, \"wall_height\": 1.0, \"flat_height\": 0.3, \"grow\": " +
+                 decimal_text(res) + ", \"border\": " + decimal_text(2 * res) + "},\n";
   std::snprintf(buf, sizeof buf,
-                "{\n  \"schema\": \"gs-map/1\",\n  \"name\": \"%s\",\n  \"description\": \"%s\",\n"
+                "{\n  \"schema\": \"gs-map/2\",\n  \"name\": \"%s\",\n  \"description\": \"%s\",\n"
                 "  \"elevation\": {\"file\": \"elevation.png\", \"scale\": 0.01, \"offset\": -10},\n"
                 "  \"resolution\": %g,\n  \"origin\": [0, 0],\n%s"
                 "  \"start\": {\"col\": %d, \"row\": %d},\n  \"mission\": \"mission.json\"\n}\n",
@@ -227,7 +228,7 @@ int main(int argc, char** argv) {
   canvas.write(dir);
   const std::string name = kind + "-" + seed_text;
   write_text(dir / "map.json", terrain_map(name, "gs-make-terrain " + kind + " " + seed_text + " at " +
-                                                     shortest_text(res) + " m per cell",
+                                                     decimal_text(res) + " m per cell",
                                            res, kind == "forest", shrub));
   write_text(dir / "mission.json", terrain_mission(res));
   return 0;

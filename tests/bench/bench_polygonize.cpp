@@ -24,7 +24,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_polygonize: ../shared/maps/freiburg not found\n");
     return 1;
   }
-  const double alpha = argc > 1 ? std::atof(argv[1]) : testing::freiburg_mission().alpha;
+  // In cells² (the authors' 10 by default), as polygonize() takes it.
+  const double alpha = argc > 1 ? std::atof(argv[1]) : alpha_in_cells(testing::freiburg_mission(), 0.15);
   polygonize::PolygonizeOptions opt;
   if (argc > 2 && std::string(argv[2]) == "non-free") opt.points = polygonize::PointSet::non_free_cells;
   testing::FreiburgMap map;

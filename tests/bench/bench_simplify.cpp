@@ -30,9 +30,10 @@ int main(int argc, char** argv) {
       return 1;
     }
     const LoadedMap map = load_map(testing::source_dir() / "maps" / "freiburg" / "map.json");
-    polygon = polygonize::polygonize(map.terrain.reachable, map.terrain.geo, m.alpha);
+    polygon = polygonize::polygonize(map.terrain.reachable, map.terrain.geo,
+                                     alpha_in_cells(m, map.terrain.geo.resolution));
   }
-  const double res = 0.15, eps = m.epsilon * res, min_hole = m.min_hole_area * res * res;
+  const double res = 0.15, eps = m.epsilon, min_hole = m.min_hole_area;
   double mb_before = peak_mb();
   PolygonWithHoles rings;
   SimplePolygon out;
@@ -42,8 +43,8 @@ int main(int argc, char** argv) {
   const double t_bridge = timed([&] { out = simplify::bridge(rings); });
   // The whole stage as gs-simplify runs it (validation of input and output included).
   const double t_all = timed([&] { out = simplify::simplify(*polygon, eps, min_hole, &st); });
-  std::printf("epsilon %.2f m (%.0f cells), minimum hole %.3f m² (%.0f cells²)\n", eps, m.epsilon,
-              min_hole, m.min_hole_area);
+  std::printf("epsilon %.2f m (%.0f cells), minimum hole %.3f m² (%.0f cells²)\n", eps, eps / res,
+              min_hole, min_hole / (res * res));
   std::printf("before             outer %zu vertices, %zu holes, %zu vertices in all\n",
               polygon->outer.size(), st.holes_before, st.vertices_before);
   std::printf("after RDP          outer %zu vertices, %zu holes with %zu vertices, %zu in all; "

@@ -8,6 +8,13 @@ add_test(NAME cli_bad_inputs
                  ${PROJECT_SOURCE_DIR}/tests/bad-inputs/cases.json)
 set_tests_properties(cli_bad_inputs PROPERTIES LABELS "cli;bad-inputs" TIMEOUT 600)
 
+# The move to metres (gs-map/2, gs-mission/2): old files refused, scripts/upgrade-map converts
+# them exactly; gs-params --map-files for the make's dependencies.
+add_test(NAME cli_upgrade_map
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/upgrade_map_test.sh ${PROJECT_SOURCE_DIR} ${GS_BIN}
+                 ${CMAKE_BINARY_DIR}/upgrade-map)
+set_tests_properties(cli_upgrade_map PROPERTIES LABELS cli)
+
 file(GLOB map_files ${PROJECT_SOURCE_DIR}/maps/*/map.json ${PROJECT_SOURCE_DIR}/maps/*/mission.json)
 add_test(NAME schema_bundled_maps COMMAND ${DEBIAN_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/validate-json ${map_files})
 set_tests_properties(schema_bundled_maps PROPERTIES LABELS schema)
@@ -66,6 +73,18 @@ endforeach()
 # The whole chain on Freiburg, the real map: outputs validated, the guarantee verified by replay of
 # the flight log. No golden files (the data is not bundled). Labelled full-size: the sanitizer run
 # of scripts/test leaves it out (it would take most of the CI's time there).
+# Real elevation data: GeoTIFF DSMs of a generated city with a NoData corner, in degrees and as a
+# palette (refused with the exact line), the mission in metres: at 1.5 m per cell planned, certified
+# and verified; at 2 m not certified and failed by the replay, the evidence kept (real_dsm_test.sh).
+foreach(case "1.5;verified" "2;violated")
+  list(GET case 0 res)
+  list(GET case 1 expect)
+  add_test(NAME real_dsm_${res}m
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/real_dsm_test.sh ${PROJECT_SOURCE_DIR} ${GS_BIN}
+                   ${CMAKE_BINARY_DIR}/real-dsm-${res} city ${res} 6 ${expect})
+  set_tests_properties(real_dsm_${res}m PROPERTIES LABELS "pipeline;real-data" TIMEOUT 900)
+endforeach()
+
 add_test(NAME pipeline_freiburg
          COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/pipeline_test.sh ${PROJECT_SOURCE_DIR} ${GS_BIN}
                  ${CMAKE_BINARY_DIR}/pipeline freiburg --no-golden)

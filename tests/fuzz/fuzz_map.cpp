@@ -1,4 +1,4 @@
-// gs-map/1 as every tool that takes --map reads it (the rasters it names are not opened: the
+// gs-map/2 as every tool that takes --map reads it (the rasters it names are not opened: the
 // raster harnesses cover those).
 #include "core/error.h"
 #include "core/map_io.h"

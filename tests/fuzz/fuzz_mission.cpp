@@ -1,4 +1,4 @@
-// gs-mission/1 as every tool reads it (--mission, or the map's own).
+// gs-mission/2 as every tool reads it (--mission, or the map's own).
 #include "core/map_io.h"
 #include "core/error.h"
 #include "input_file.h"

@@ -67,9 +67,10 @@ MapSpec freiburg_spec() {
 
 Mission freiburg_mission() {
   Mission m;
-  m.alpha = 10;
-  m.epsilon = 10;
-  m.min_hole_area = 40;
+  // The authors' 10 cells², 10 cells and 40 cells² at 0.15 m per cell.
+  m.alpha = 0.225;
+  m.epsilon = 1.5;
+  m.min_hole_area = 0.9;
   return m;
 }
 

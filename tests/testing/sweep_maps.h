@@ -30,9 +30,9 @@ inline std::optional<SweepMap> sweep_map(const std::string& name) {
   MissionOptions options;
   options.mission_file = (dir / "mission.json").string();
   Mission mission = resolve_mission(options, &map.spec);
-  PolygonWithHoles polygon = polygonize::polygonize(map.terrain.reachable, map.terrain.geo, mission.alpha);
-  const double res = map.terrain.geo.resolution;
-  SimplePolygon simple = simplify::simplify(polygon, mission.epsilon * res, mission.min_hole_area * res * res);
+  PolygonWithHoles polygon = polygonize::polygonize(map.terrain.reachable, map.terrain.geo,
+                                                    alpha_in_cells(mission, map.terrain.geo.resolution));
+  SimplePolygon simple = simplify::simplify(polygon, mission.epsilon, mission.min_hole_area);
   return SweepMap{name, simple.bridged, mission.sensor_range, mission.delta()};
 }
 

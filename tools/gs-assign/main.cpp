@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
        "gs-assign poses.json --map maps/corridor/map.json -o plan.json"},
       [&](CLI::App& app) {
         app.add_option("poses", opt.input, "UAV poses per step (gs-poses/1)")->required();
-        app.add_option("--map", opt.map, "Map description (gs-map/1): terrain for the clearance")->required();
+        app.add_option("--map", opt.map, "Map description (gs-map/2): terrain for the clearance")->required();
         gs::add_output_option(app, opt.output, "Team plan (gs-plan/1)");
         app.add_flag("--no-certify", opt.no_certify,
                      "Keep the heuristic departure phases unchecked (the plan then carries no certificate)");
@@ -34,7 +34,8 @@ int main(int argc, char** argv) {
       [&](gs::ToolContext& ctx) {
         gs::PoseSet poses = gs::read_poses_file(opt.input);
         gs::LoadedMap map = gs::load_map(opt.map, opt.max_cells);
-        gs::Mission mission = gs::resolve_mission(opt.mission, &map.spec);
+        gs::check_document_map(opt.input, "poses", map);
+        gs::Mission mission = gs::resolve_mission(opt.mission, map, keys);
         gs::Plan plan = gs::assign::assign_plan(poses, map.terrain, mission, [&] {
           gs::assign::AssignOptions o;
           o.certify = !opt.no_certify;

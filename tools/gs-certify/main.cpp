@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
        "gs-certify plan.json --map maps/corridor/map.json -o certificate.json"},
       [&](CLI::App& app) {
         app.add_option("plan", opt.input, "Team plan (gs-plan/1)")->required();
-        app.add_option("--map", opt.map, "Map description (gs-map/1)")->required();
+        app.add_option("--map", opt.map, "Map description (gs-map/2)")->required();
         gs::add_output_option(app, opt.output, "Certificate (gs-certificate/1)");
         app.add_option("--tolerance", opt.certify.tolerance,
                        "Metres a UAV may stray from its reference segment or waypoint")
@@ -39,8 +39,9 @@ int main(int argc, char** argv) {
       },
       [&](gs::ToolContext& ctx) {
         gs::LoadedMap map = gs::load_map(opt.map, opt.max_cells);
-        gs::Mission mission = gs::resolve_mission(opt.mission, &map.spec);
+        gs::Mission mission = gs::resolve_mission(opt.mission, map, keys);
         const gs::Plan plan = gs::read_plan_file(opt.input);
+        gs::check_document_map(opt.input, "plan", map);
         gs::visibility::DetectionSets sets(map.terrain, mission);
         const gs::certify::CertificateReport report = gs::certify::certify_plan(sets, plan, opt.certify);
         std::vector<gs::InputRef> inputs = gs::collect_inputs({opt.input}, &map, opt.mission);

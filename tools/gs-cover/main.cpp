@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
        "gs-cover sweep.json --map maps/corridor/map.json -o poses.json --coverage coverage.tif"},
       [&](CLI::App& app) {
         app.add_option("sweep", opt.input, "Sweep schedule (gs-sweep/1)")->required();
-        app.add_option("--map", opt.map, "Map description (gs-map/1)")->required();
+        app.add_option("--map", opt.map, "Map description (gs-map/2)")->required();
         gs::add_output_option(app, opt.output, "UAV poses per step (gs-poses/1)");
         app.add_option("--coverage", opt.coverage,
                        "Also write a GeoTIFF counting how many poses see each cell over the mission");
@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
       [&](gs::ToolContext& ctx) {
         gs::SweepPlan sweep = gs::read_sweep_file(opt.input);
         gs::LoadedMap map = gs::load_map(opt.map, opt.max_cells);
-        gs::Mission mission = gs::resolve_mission(opt.mission, &map.spec);
+        gs::Mission mission = gs::resolve_mission(opt.mission, map, keys);
         gs::cover::CoverOptions options;
         options.threads = opt.threads;
         gs::PoseSet poses = gs::cover::cover_sweep(map.terrain, sweep, mission, options);

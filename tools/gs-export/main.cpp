@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
        "gs-export --map maps/corridor/map.json --polygon polygon.json --simple simple.json --sweep sweep.json "
        "--poses poses.json --plan plan.json -o corridor.gpkg --geojson . --missions ."},
       [&](CLI::App& app) {
-        app.add_option("--map", opt.map, "Map description (gs-map/1)")->required();
+        app.add_option("--map", opt.map, "Map description (gs-map/2)")->required();
         app.add_option("--polygon", opt.inputs.polygon, "Free-space polygon (gs-polygon/1) → layer free_space");
         app.add_option("--simple", opt.inputs.simple, "Simplified polygon (gs-simple/1) → layers simplified, bridges");
         app.add_option("--sweep", opt.inputs.sweep, "Sweep schedule (gs-sweep/1) → layer sweep_lines");
@@ -61,12 +61,13 @@ int main(int argc, char** argv) {
           throw gs::UsageError("nothing to write: give -o FILE.gpkg, --geojson DIR or --missions DIR");
         if (!opt.missions.empty() && opt.inputs.plan.empty()) throw gs::UsageError("--missions needs --plan");
         gs::LoadedMap map = gs::load_map(opt.map, opt.max_cells);
-        const gs::Mission mission = gs::resolve_mission(opt.mission, &map.spec);
+        const gs::Mission mission = gs::resolve_mission(opt.mission, map, keys);
         std::optional<gs::MapSpec::GeographicOrigin> origin = map.spec.geographic_origin;
         if (!opt.origin.empty()) origin = gs::exporter::parse_origin(opt.origin);
         const gs::exporter::Georeference geo(map.terrain.geo, origin,
                                              std::filesystem::path(opt.map).filename().string());
         const gs::StageOutputs stages = gs::read_stage_outputs(opt.inputs);
+        gs::check_stage_outputs_map(opt.inputs, map);
         const std::string& plan_name = opt.inputs.plan;
         std::optional<gs::exporter::Schedule> schedule;
         std::vector<gs::exporter::UavMission> missions;

@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
                         "trace it as a polygon with holes (alpha shape).",
        "gs-polygonize maps/corridor/map.json -o polygon.json --free-space free.tif"},
       [&](CLI::App& app) {
-        app.add_option("map", opt.map, "Map description (gs-map/1)")->required();
+        app.add_option("map", opt.map, "Map description (gs-map/2)")->required();
         gs::add_output_option(app, opt.output, "Polygon file (gs-polygon/1)");
         app.add_option("--free-space", opt.free_space,
                        "Also write the free-space raster (GeoTIFF: 0 not traversable, 1 traversable but "
@@ -36,10 +36,11 @@ int main(int argc, char** argv) {
       },
       [&](gs::ToolContext& ctx) {
         gs::LoadedMap map = gs::load_map(opt.map, opt.max_cells);
-        gs::Mission mission = gs::resolve_mission(opt.mission, &map.spec);
+        gs::Mission mission = gs::resolve_mission(opt.mission, map, keys);
         gs::polygonize::PolygonizeStats stats;
         gs::PolygonWithHoles polygon =
-            gs::polygonize::polygonize(map.terrain.reachable, map.terrain.geo, mission.alpha, &stats);
+            gs::polygonize::polygonize(map.terrain.reachable, map.terrain.geo,
+                                       gs::alpha_in_cells(mission, map.terrain.geo.resolution), &stats);
         stats.no_data_cells = map.no_data_cells;
         std::vector<gs::InputRef> inputs = gs::collect_inputs({}, &map, opt.mission);
         gs::Json params = gs::mission_to_json(mission, keys);

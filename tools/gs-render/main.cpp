@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
        "gs-render --map maps/corridor/map.json --simple simple.json --sweep sweep.json --poses poses.json "
        "--plan plan.json --flight-log flight.csv --animation -o pictures"},
       [&](CLI::App& app) {
-        app.add_option("--map", opt.map, "Map description (gs-map/1)")->required();
+        app.add_option("--map", opt.map, "Map description (gs-map/2)")->required();
         app.add_option("--polygon", opt.inputs.polygon, "Free-space polygon (gs-polygon/1): rings drawn on map.png");
         app.add_option("--simple", opt.inputs.simple, "Simplified, bridged polygon (gs-simple/1): rings and bridges on map.png");
         app.add_option("--sweep", opt.inputs.sweep, "Sweep schedule (gs-sweep/1) → sweep.png");
@@ -45,16 +45,20 @@ int main(int argc, char** argv) {
           throw gs::UsageError("--animation needs --plan or --flight-log");
         gs::LoadedMap map = gs::load_map(opt.map, opt.max_cells);
         const gs::StageOutputs in = gs::read_stage_outputs(opt.inputs);
+        gs::check_stage_outputs_map(opt.inputs, map);
         std::optional<std::vector<gs::FlightSample>> flight;
         if (!opt.flight.empty()) {
-          flight = gs::read_flight_log(opt.flight);
+          std::vector<gs::InputRef> flown_from;
+          flight = gs::read_flight_log(opt.flight, &flown_from);
+          gs::check_made_from_map(opt.flight, flown_from, map.inputs);
+          if (!opt.inputs.plan.empty()) gs::check_made_from_map(opt.flight, flown_from, {gs::input_ref(opt.inputs.plan)}, "plan");
           if (flight->empty()) throw gs::Error(opt.flight, "the flight log has no samples");
         }
 
         gs::render::Scene scene;
         scene.terrain = &map.terrain;
         scene.map_name = map.spec.name;
-        scene.mission = gs::resolve_mission(opt.mission, &map.spec);
+        scene.mission = gs::resolve_mission(opt.mission, map, gs::stage_parameter_keys("render"));
         scene.polygon = in.polygon ? &*in.polygon : nullptr;
         scene.simple = in.simple ? &*in.simple : nullptr;
         scene.sweep = in.sweep ? &*in.sweep : nullptr;

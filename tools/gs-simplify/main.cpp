@@ -40,8 +40,7 @@ int main(int argc, char** argv) {
         }
         gs::Mission mission = gs::resolve_mission(opt.mission, nullptr);
         gs::simplify::SimplifyStats stats;
-        gs::SimplePolygon simple = gs::simplify::simplify(polygon, mission.epsilon * resolution,
-                                                          mission.min_hole_area * resolution * resolution, &stats);
+        gs::SimplePolygon simple = gs::simplify::simplify(polygon, mission.epsilon, mission.min_hole_area, &stats);
         std::vector<gs::InputRef> inputs = gs::collect_inputs({opt.input}, nullptr, opt.mission);
         gs::Json params = gs::mission_to_json(mission, keys);
         params["resolution"] = resolution;

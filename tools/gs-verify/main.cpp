@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
        "gs-verify flight.csv --map maps/corridor/map.json -o verify.json"},
       [&](CLI::App& app) {
         app.add_option("input", opt.input, "Flight log (CSV from gs-fly) or team plan (gs-plan/1)")->required();
-        app.add_option("--map", opt.map, "Map description (gs-map/1)")->required();
+        app.add_option("--map", opt.map, "Map description (gs-map/2)")->required();
         gs::add_output_option(app, opt.output, "Verification report (gs-verify/1)");
         app.add_option("--threads", opt.threads, "Worker threads (0: one per core)")->check(gs::non_negative_number());
         gs::add_max_cells_option(app, opt.max_cells);
@@ -56,13 +56,20 @@ int main(int argc, char** argv) {
       },
       [&](gs::ToolContext& ctx) {
         gs::LoadedMap map = gs::load_map(opt.map, opt.max_cells);
-        gs::Mission mission = gs::resolve_mission(opt.mission, &map.spec);
+        gs::Mission mission = gs::resolve_mission(opt.mission, map, gs::stage_parameter_keys("verify"));
         gs::verify::VerifyOptions options;
         options.threads = opt.threads;
-        gs::verify::VerifyReport report =
-            is_plan_file(opt.input)
-                ? gs::verify::verify_plan(map.terrain, mission, gs::read_plan_file(opt.input), options)
-                : gs::verify::verify_flight_log(map.terrain, mission, gs::read_flight_log(opt.input), options);
+        gs::verify::VerifyReport report;
+        if (is_plan_file(opt.input)) {
+          const gs::Plan plan = gs::read_plan_file(opt.input);
+          gs::check_document_map(opt.input, "plan", map);
+          report = gs::verify::verify_plan(map.terrain, mission, plan, options);
+        } else {
+          std::vector<gs::InputRef> flown_from;
+          const auto samples = gs::read_flight_log(opt.input, &flown_from);
+          gs::check_made_from_map(opt.input, flown_from, map.inputs);
+          report = gs::verify::verify_flight_log(map.terrain, mission, samples, options);
+        }
         std::vector<gs::InputRef> inputs = gs::collect_inputs({opt.input}, &map, opt.mission);
         gs::Json doc = gs::make_document("verify", ctx.tool(), gs::mission_to_json(mission, keys), inputs);
         gs::append_body(doc, gs::verify::verify_body(report));

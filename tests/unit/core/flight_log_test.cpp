@@ -154,3 +154,88 @@ TEST(FlightCsv, TimeMustNotGoBackwards) {
 }
 
 }  // namespace
+
+namespace {
+
+// One UAV flying 0 → 10 m along x at 1 m/s after a hold, sampled at 10 Hz, then holding again.
+std::vector<gs::FlightSample> hold_fly_hold() {
+  std::vector<gs::FlightSample> v;
+  for (int k = 0; k <= 300; ++k) {
+    gs::FlightSample s;
+    s.t = k * 0.1;
+    s.uav = 0;
+    const double t = s.t;
+    s.position = {t < 10 ? 0 : t < 20 ? t - 10 : 10, 5, 6};
+    s.step = t < 10 ? 0 : 1;
+    s.waiting = t < 10 || t >= 20;
+    v.push_back(s);
+  }
+  return v;
+}
+
+// Position of the UAV at time t by linear interpolation between its samples.
+double x_at(const std::vector<gs::FlightSample>& v, double t) {
+  for (size_t k = 1; k < v.size(); ++k)
+    if (v[k].t >= t) return v[k - 1].position.x + (t - v[k - 1].t) / (v[k].t - v[k - 1].t) * (v[k].position.x - v[k - 1].position.x);
+  return v.back().position.x;
+}
+
+}  // namespace
+
+TEST(FlightCsv, ThinningKeepsEveryPositionWithinTheTolerance) {
+  const auto full = hold_fly_hold();
+  const auto thin = gs::thin_flight_log(full, 0.001);
+  EXPECT_LT(thin.size(), full.size() / 10);
+  EXPECT_EQ(thin.front().t, full.front().t);
+  EXPECT_EQ(thin.back().t, full.back().t);
+  for (const auto& s : full) EXPECT_NEAR(x_at(thin, s.t), s.position.x, 0.001) << s.t;
+  // Every change of step or waiting is kept on both sides.
+  for (size_t k = 1; k < full.size(); ++k)
+    if (full[k].step != full[k - 1].step || full[k].waiting != full[k - 1].waiting) {
+      int found = 0;
+      for (const auto& s : thin) found += s.t == full[k].t || s.t == full[k - 1].t;
+      EXPECT_EQ(found, 2) << full[k].t;
+    }
+  // A curve needs more rows than a straight leg, and no dropped sample strays off.
+  auto curve = full;
+  for (auto& s : curve) s.position.y = 5 + 0.05 * std::sin(s.t);
+  const auto thin_curve = gs::thin_flight_log(curve, 0.001);
+  EXPECT_GT(thin_curve.size(), thin.size());
+  EXPECT_EQ(gs::thin_flight_log(full, 0).size(), full.size());
+}
+
+TEST(FlightCsv, ProvenanceLineRoundTripsAndIsOptional) {
+  const std::vector<gs::InputRef> inputs = {{"plan.json", "ab12"}, {"map.json", "cd34"}};
+  std::stringstream with(gs::flight_log_csv(samples(), inputs));
+  EXPECT_EQ(with.str().rfind("# gs-flight-log/1 inputs: [", 0), 0u);
+  std::vector<gs::InputRef> back;
+  EXPECT_EQ(gs::parse_flight_log(with, "f.csv", &back).size(), 2u);
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[1].name, "map.json");
+  EXPECT_EQ(back[1].sha256, "cd34");
+  std::stringstream without(gs::flight_log_csv(samples()));
+  back.clear();
+  EXPECT_EQ(gs::parse_flight_log(without, "f.csv", &back).size(), 2u);
+  EXPECT_TRUE(back.empty());
+  std::stringstream bad("# a comment\n" + std::string(gs::kFlightLogHeader) + "\n");
+  try {
+    gs::parse_flight_log(bad, "f.csv");
+    FAIL();
+  } catch (const gs::Error& e) {
+    EXPECT_STREQ(e.what(), "f.csv: line 1: a comment line must be the log's provenance, \"# gs-flight-log/1 inputs: [...]\"");
+  }
+}
+
+TEST(FlightCsv, ALogFromAnotherMapIsRefused) {
+  const std::vector<gs::InputRef> recorded = {{"plan.json", "p"}, {"map.json", "m1"}, {"elevation.png", "e1"}};
+  EXPECT_NO_THROW(gs::check_made_from_map("f.csv", recorded, {{"map.json", "m1"}, {"elevation.png", "e1"}}));
+  EXPECT_NO_THROW(gs::check_made_from_map("f.csv", {}, {{"map.json", "m2"}}));  // nothing recorded
+  try {
+    gs::check_made_from_map("f.csv", recorded, {{"map.json", "m1"}, {"elevation.png", "e2e2e2e2e2e2e2e2"}});
+    FAIL();
+  } catch (const gs::Error& e) {
+    EXPECT_STREQ(e.what(), "f.csv: was made from another map: its elevation.png has sha256 e1…, this map's has "
+                           "sha256 e2e2e2e2e2e2… (give the map it was made from)");
+  }
+  EXPECT_THROW(gs::check_made_from_map("f.csv", recorded, {{"elevation.tif", "e3"}}), gs::Error);
+}

@@ -129,7 +129,7 @@ TEST(AtomicFile, TemporaryIsRemovedWhenTerminated) {
 
 TEST(MissionFile, OverridesInOrderAndRejectsUnknownKeys) {
   fs::path file = scratch("mission.json");
-  std::ofstream(file) << R"({"schema": "gs-mission/1", "sensor_range": 3.0, "flight_height": 8})";
+  std::ofstream(file) << R"({"schema": "gs-mission/2", "sensor_range": 3.0, "flight_height": 8})";
   Mission m = read_mission_file(file);
   EXPECT_EQ(m.sensor_range, 3.0);
   EXPECT_EQ(m.flight_height, 8.0);
@@ -138,7 +138,7 @@ TEST(MissionFile, OverridesInOrderAndRejectsUnknownKeys) {
   options.mission_file = file.string();
   options.flags["sensor_range"] = 5.0;
   EXPECT_EQ(resolve_mission(options, nullptr).sensor_range, 5.0);
-  std::ofstream(file) << R"({"schema": "gs-mission/1", "sensor_rang": 3.0})";
+  std::ofstream(file) << R"({"schema": "gs-mission/2", "sensor_rang": 3.0})";
   try {
     read_mission_file(file);
     FAIL();
@@ -149,8 +149,8 @@ TEST(MissionFile, OverridesInOrderAndRejectsUnknownKeys) {
 
 TEST(MissionFile, TheMapsOwnMissionGivenAgainIsOneInput) {
   const fs::path file = scratch("own-mission.json"), other = scratch("other-mission.json");
-  std::ofstream(file) << R"({"schema": "gs-mission/1"})";
-  std::ofstream(other) << R"({"schema": "gs-mission/1"})";
+  std::ofstream(file) << R"({"schema": "gs-mission/2"})";
+  std::ofstream(other) << R"({"schema": "gs-mission/2"})";
   MapSpec map;
   map.mission_path = file.string();
   MissionOptions options;
@@ -162,6 +162,48 @@ TEST(MissionFile, TheMapsOwnMissionGivenAgainIsOneInput) {
   options.mission_file = other.string();
   EXPECT_EQ(mission_sources(options, &map).size(), 2u);
   EXPECT_EQ(mission_sources(options, nullptr).size(), 1u);
+}
+
+TEST(MissionUnits, MetresConvertToTheCellsTheyWereWrittenFrom) {
+  // The bundled maps' missions were 10 cells², 4 or 10 cells and 40 cells²: back exactly.
+  for (auto [res, alpha_m2, hole_m2] : {std::tuple{0.2, 0.4, 1.6}, {0.25, 0.625, 2.5}, {0.15, 0.225, 0.9}}) {
+    EXPECT_EQ(cells_from_area(alpha_m2, res), 10.0) << res;
+    EXPECT_EQ(cells_from_area(hole_m2, res), 40.0) << res;
+  }
+  EXPECT_EQ(cells_at_least(0.2, 0.2), 1);
+  EXPECT_EQ(cells_at_least(0.3, 0.15), 2);
+  EXPECT_EQ(cells_at_least(0.25, 0.2), 2);  // rounded up: at least the length asked for
+  EXPECT_EQ(cells_at_least(0, 0.2), 0);
+  EXPECT_NEAR(cells_from_area(0.3, 0.2), 7.5, 1e-12);
+}
+
+TEST(MissionUnits, ParametersThatCannotWorkAtTheResolutionAreRefused) {
+  const std::vector<std::string> all = {"alpha", "sensor_range", "cover_margin", "target_height", "flight_height"};
+  Mission m;
+  EXPECT_NO_THROW(check_mission_for_map(m, 0.15, all));
+  auto message = [&](const Mission& bad, double res) {
+    try {
+      check_mission_for_map(bad, res, all);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  Mission far = m;
+  far.sensor_range = 40;
+  EXPECT_EQ(message(far, 0.15), "sensor_range: 40 m is 266.667 cells at 0.15 m per cell; the sensor model "
+                                "reaches at most 250 cells (37.5 m)");
+  EXPECT_NO_THROW(check_mission_for_map(far, 0.2, all));  // 200 cells
+  EXPECT_EQ(message(m, 1.0), "alpha: 0.225 m² is 0.225 cells² at 1 m per cell; the alpha shape needs more than 0.5 "
+                             "cells² (0.5 m²)");
+  Mission wide = m;
+  wide.cover_margin = 4.2;
+  EXPECT_EQ(message(wide, 0.15), "cover_margin: 4.2 m leaves nothing of sensor_range 4.2 m: it must be smaller");
+  Mission tall = m;
+  tall.target_height = 6;
+  EXPECT_EQ(message(tall, 0.15), "target_height: 6 m is not below flight_height 6 m");
+  // Only the parameters the stage reads are checked.
+  EXPECT_NO_THROW(check_mission_for_map(far, 0.15, {"alpha"}));
 }
 
 }  // namespace

@@ -55,7 +55,7 @@ size_t no_data_count() {
 
 // map.json beside the rasters; height rule on, start far from the no data.
 fs::path write_map(const testing::TempDir& dir, const std::string& elevation, const std::string& extra = "") {
-  return dir.write("map.json", "{\"schema\": \"gs-map/1\", \"name\": \"dsm\", \"elevation\": {\"file\": \"" +
+  return dir.write("map.json", "{\"schema\": \"gs-map/2\", \"name\": \"dsm\", \"elevation\": {\"file\": \"" +
                                    elevation + "\"}, \"start\": {\"col\": 5, \"row\": 25}" + extra + "}\n");
 }
 

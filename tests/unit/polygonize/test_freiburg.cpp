@@ -27,7 +27,7 @@ TEST(Freiburg, ClassifyReachPolygonize) {
   EXPECT_EQ(e.at(10, 10), 1);
 
   PolygonizeStats st;
-  const auto p = polygonize(e, map.geo, mission.alpha, &st);
+  const auto p = polygonize(e, map.geo, alpha_in_cells(mission, map.geo.resolution), &st);
   std::printf("Freiburg: |E| = %zu cells, polygon %zu vertices (outer %zu), %zu holes, area %.1f "
               "cells, E outside %zu, other inside %zu, pinches %zu\n",
               st.free_cells, st.vertices, p.outer.size(), st.holes, st.area_cells,

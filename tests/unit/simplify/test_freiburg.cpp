@@ -17,10 +17,10 @@ TEST(Freiburg, SimplifyAndBridge) {
   if (testing::freiburg_dir().empty()) GTEST_SKIP() << "../shared/maps/freiburg not present";
   const LoadedMap map = load_map(testing::source_dir() / "maps" / "freiburg" / "map.json");
   const Mission m = testing::freiburg_mission();
-  const auto polygon = std::optional(polygonize::polygonize(map.terrain.reachable, map.terrain.geo, m.alpha));
-  const double res = 0.15;
+  const auto polygon = std::optional(polygonize::polygonize(map.terrain.reachable, map.terrain.geo,
+                                                                      alpha_in_cells(m, map.terrain.geo.resolution)));
   SimplifyStats st;
-  const auto out = simplify(*polygon, m.epsilon * res, m.min_hole_area * res * res, &st);
+  const auto out = simplify(*polygon, m.epsilon, m.min_hole_area, &st);
   std::printf("Freiburg simplified: outer %zu vertices, %zu holes with %zu vertices (%zu in all), "
               "%zu holes dropped, %zu refinements, bridged %zu vertices (reference: 37 + 25 "
               "holes/112 = 149, bridged 207)\n",
@@ -43,7 +43,7 @@ TEST(Freiburg, SimplifyAndBridge) {
   for (const Ring& h : out.simplified.holes) area += testing::ring_area(h);
   EXPECT_NEAR(testing::bridged_area(out.bridged), area, 1e-6 * area);
   for (const Point2& v : polygon->outer)
-    EXPECT_LE(testing::point_ring_distance(v, out.simplified.outer), m.epsilon * res + 1e-9);
+    EXPECT_LE(testing::point_ring_distance(v, out.simplified.outer), m.epsilon + 1e-9);
 }
 
 }  // namespace

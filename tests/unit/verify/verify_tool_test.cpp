@@ -95,8 +95,8 @@ fs::path write_map(const fs::path& dir) {
   geo.origin_y = 9.6;
   geo.resolution = 0.15;
   gs::write_geotiff_u8((dir / "elevation.tif").string(), gs::Grid<uint8_t>(cols, rows, 0), geo);
-  std::ofstream(dir / "map.json") << R"({"schema": "gs-map/1", "name": "flat", "elevation": {"file": "elevation.tif"},
-    "resolution": 0.15, "origin": [-0.3, 9.6], "classification": {"height_rule": true, "grow": 0, "border": 2},
+  std::ofstream(dir / "map.json") << R"({"schema": "gs-map/2", "name": "flat", "elevation": {"file": "elevation.tif"},
+    "resolution": 0.15, "origin": [-0.3, 9.6], "classification": {"height_rule": true, "grow": 0, "border": 0.3},
     "start": {"col": 100, "row": 30}})";
   return dir / "map.json";
 }
