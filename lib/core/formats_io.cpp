@@ -1,6 +1,7 @@
 #include "core/formats_io.h"
 
 #include <cmath>
+#include <limits>
 
 #include "core/error.h"
 
@@ -316,6 +317,28 @@ Json flight_body(const FlightSummary& f) {
           {"uavs", uavs}};
 }
 
+FlightSummary read_flight_body(const JsonView& root) {
+  FlightSummary f;
+  f.mission_time = root["mission_time"].non_negative();
+  f.min_terrain_clearance = root["min_terrain_clearance"].number();
+  // null for a team of one (flight_body): nobody to keep apart from.
+  const JsonView sep = root["min_separation"];
+  f.min_separation = sep.raw().is_null() ? std::numeric_limits<double>::infinity() : sep.non_negative();
+  f.max_reference_deviation = root["max_reference_deviation"].non_negative();
+  auto uavs = root["uavs"];
+  const long long team = root["team_size"].integer_in(1, 1 << 20);
+  if (uavs.array_size() != static_cast<size_t>(team))
+    uavs.fail("must have team_size (" + std::to_string(team) + ") entries");
+  for (size_t i = 0; i < uavs.array_size(); ++i) {
+    auto u = uavs[i];
+    u.only_keys({"uav", "total_distance", "total_waiting", "average_velocity"});
+    if (u["uav"].integer_in(0, 1 << 20) != static_cast<long long>(i)) u["uav"].fail("must be " + std::to_string(i));
+    f.uavs.push_back({u["total_distance"].non_negative(), u["total_waiting"].non_negative(),
+                      u["average_velocity"].non_negative()});
+  }
+  return f;
+}
+
 Json read_document(const std::string& path, const std::string& kind) {
   Json doc = read_json_file(path);
   open_document(doc, path, kind);
@@ -363,6 +386,14 @@ Plan read_plan_file(const std::string& path) {
     r.only_keys({GS_ENVELOPE_KEYS, "team_size", "planned_mission_time", "planned_total_distance", "launch", "uavs",
                  "certificate", "stats"});
     return read_plan_body(r);
+  });
+}
+
+FlightSummary read_flight_file(const std::string& path) {
+  return read_file_of_kind(path, "flight", [](const JsonView& r) {
+    r.only_keys({GS_ENVELOPE_KEYS, "team_size", "mission_time", "min_terrain_clearance", "min_separation",
+                 "max_reference_deviation", "uavs", "log", "stats"});
+    return read_flight_body(r);
   });
 }
 

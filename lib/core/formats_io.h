@@ -29,6 +29,7 @@ Json plan_body(const Plan& p);
 Plan read_plan_body(const JsonView& root);
 
 Json flight_body(const FlightSummary& f);
+FlightSummary read_flight_body(const JsonView& root);
 
 // Parses a file and checks its envelope (schema gs-<kind>/1); the body is read by the caller.
 Json read_document(const std::string& path, const std::string& kind);
@@ -39,6 +40,7 @@ SimplePolygon read_simple_file(const std::string& path);
 SweepPlan read_sweep_file(const std::string& path);
 PoseSet read_poses_file(const std::string& path);
 Plan read_plan_file(const std::string& path);
+FlightSummary read_flight_file(const std::string& path);  // gs-flight/1 (flight.json)
 
 // The stage outputs a tool that takes any of them reads (gs-render, gs-export): each read when
 // its path is not empty.
