@@ -29,6 +29,22 @@ gs_add_module(assign DEPS gs_core gs_certify)
 gs_add_module(fly DEPS gs_core)
 gs_add_module(verify DEPS gs_core gs_visibility)
 gs_add_module(render DEPS gs_core gs_visibility)
+# report.html's template, style and script (lib/render/report/) compiled into gs_render, so the
+# tool writes the page without reading files at run time.
+foreach(asset report.html report.css report.js)
+  string(REPLACE "." "_" symbol ${asset})
+  set(source ${CMAKE_CURRENT_SOURCE_DIR}/render/report/${asset})
+  set(generated ${CMAKE_CURRENT_BINARY_DIR}/generated/render/${symbol}.cpp)
+  add_custom_command(OUTPUT ${generated}
+                     COMMAND ${CMAKE_COMMAND} -DINPUT=${source} -DOUTPUT=${generated} -DSYMBOL=${symbol}
+                             -P ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+                     DEPENDS ${source} ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+                     COMMENT "Embedding render/report/${asset}" VERBATIM)
+  target_sources(gs_render PRIVATE ${generated})
+  # A byte array, nothing to share with a unity batch: compiled on its own, so editing the script
+  # recompiles only its array.
+  set_source_files_properties(${generated} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+endforeach()
 gs_add_module(export DEPS gs_core gs_visibility)
 set(GS_ALL_MODULES gs_visibility gs_certify gs_polygonize gs_simplify gs_sweep gs_cover gs_assign gs_fly gs_verify gs_render gs_export
     PARENT_SCOPE)

@@ -31,6 +31,7 @@ struct Scene {
   const PoseSet* poses = nullptr;
   const Plan* plan = nullptr;
   const std::vector<FlightSample>* flight = nullptr;  // flight log rows, any order
+  const FlightSummary* summary = nullptr;             // flight.json of gs-fly: Table I in the report
 
   // Team size from the plan, else the poses, else the flight log, else the sweep's estimate;
   // 0 when unknown.
@@ -48,6 +49,7 @@ struct RenderOptions {
   int animation_max_frames = 300;
   int animation_delay_cs = 10;     // hundredths of a second between GIF frames
   double tail_seconds = 30;        // trajectory tail length in the animation
+  int report_max_frames = 300;     // time steps of report.html's slider
 };
 
 struct Picture {
