@@ -8,11 +8,14 @@
 
   const report = (window.gsReport = { ready: false, drawn: null, errors: [] });
   // Errors show on the page (a reader should not need the console) and are kept for the tests.
-  window.addEventListener("error", function (e) {
-    report.errors.push(String(e.message));
+  function fault(message) {
+    report.errors.push(message);
     const p = document.getElementById("subtitle");
-    if (p) p.textContent = "Error in the report: " + e.message;
-  });
+    if (p) p.textContent = "Error in the report: " + message;
+  }
+  window.addEventListener("error", (e) => fault(String(e.message)));
+  // Drawing is asynchronous (images decode in the background): its errors arrive as rejections.
+  window.addEventListener("unhandledrejection", (e) => fault(String(e.reason && e.reason.message ? e.reason.message : e.reason)));
 
   const doc = JSON.parse(document.getElementById("gs-report-data").textContent);
   if (doc.schema !== "gs-report/1") throw new Error("unknown report data " + doc.schema);
@@ -346,9 +349,5 @@
     await show(first);
     report.ready = true;
   }
-  start().catch(function (e) {
-    report.errors.push(String(e && e.message ? e.message : e));
-    document.getElementById("subtitle").textContent = "Error in the report: " + e;
-    throw e;
-  });
+  start();  // a failure reaches the unhandledrejection handler above
 })();
