@@ -71,6 +71,16 @@ add_test(NAME pipeline_freiburg
                  ${CMAKE_BINARY_DIR}/pipeline freiburg --no-golden)
 set_tests_properties(pipeline_freiburg PROPERTIES LABELS "pipeline;full-size" TIMEOUT 1800 FIXTURES_SETUP pipeline_freiburg)
 
+# The corridor's mission report in headless Chromium (report_browser_test.py): the slider moved
+# with mouse and keys, no script error, every UAV drawn where the plan and the flight put it.
+# Labelled browser: it needs Debian's chromium (scripts/setup --browser; skipped without it unless
+# GS_REQUIRE_BROWSER=1, which scripts/test sets), and the sanitizer run leaves it out (the page is
+# the same bytes as the plain build's; Chromium itself is not what is tested there).
+add_test(NAME browser_report_corridor
+         COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.py ${CMAKE_BINARY_DIR}/pipeline/corridor)
+set_tests_properties(browser_report_corridor PROPERTIES LABELS "browser" TIMEOUT 120 SKIP_RETURN_CODE 77
+                     FIXTURES_REQUIRED pipeline_corridor)
+
 # The 2.5D effect of the paper's Fig. 4 on the outputs the pipeline tests just made: with
 # identical parameters the grooves hide cells from the line's own poses, so corridor-grooves needs
 # more UAVs than corridor.
