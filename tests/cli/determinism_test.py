@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Same inputs, same bytes: the corridor chain run three times, in three folders, with
 --threads 1, 2 and 2 again for the tools that take --threads (gs-cover, gs-verify); every output
-of every stage (JSON, GeoTIFF, flight log CSV, PNG pictures) must be byte-identical across the
+of every stage (JSON, GeoTIFF, flight log CSV, PNG pictures, the HTML report) must be byte-identical across the
 runs. Each run feeds its own earlier outputs to its later stages, so a difference anywhere shows.
 
 Usage: determinism_test.py SOURCE_DIR BIN_DIR WORK_DIR"""
@@ -33,6 +33,8 @@ def chain(out: pathlib.Path, threads: int) -> None:
         # The GIF animation is left out: it alone would take longer than everything else here.
         ["gs-render", "--map", MAP, "--polygon", "polygon.json", "--simple", "simple.json", "--sweep", "sweep.json",
          "--poses", "poses.json", "--plan", "plan.json", "--flight-log", "flight.csv", "-o", "pictures"],
+        ["gs-render", "--map", MAP, "--polygon", "polygon.json", "--simple", "simple.json", "--sweep", "sweep.json",
+         "--plan", "plan.json", "--flight-log", "flight.csv", "--flight", "flight.json", "--html", "report.html"],
     ]
     for tool, *args in steps:
         if tool in THREADED:
