@@ -15,7 +15,7 @@ import sys
 import time
 
 SOURCE, BIN, WORK = (pathlib.Path(a).resolve() for a in sys.argv[1:4])
-STAGES = ["polygonize", "simplify", "sweep", "cover", "assign", "fly", "verify", "export"]
+STAGES = ["polygonize", "simplify", "sweep", "cover", "assign", "fly", "verify", "render", "export"]
 OUTPUTS = {  # what each stage writes, in pipeline order
     "polygonize": ["polygon.json", "free.tif"],
     "simplify": ["simple.json"],
@@ -24,6 +24,8 @@ OUTPUTS = {  # what each stage writes, in pipeline order
     "assign": ["plan.json"],
     "fly": ["flight.json", "flight.csv"],
     "verify": ["verify.json"],
+    # The report (gs-render --html) reads the plan and the flight: it reruns with every stage above.
+    "render": ["report.html"],
     # gs-export reads the plan and everything before it (not the flight): last in this list, it
     # reruns with every stage above but fly and verify, whose parameters it reads too.
     "export": ["corridor.gpkg", "corridor.schedule.json", "corridor-uav00.plan", "corridor-sweep_lines.geojson"],
@@ -39,7 +41,8 @@ def check(ok: bool, what: str) -> None:
 
 def make(out: pathlib.Path, mission: pathlib.Path) -> None:
     cmd = ["make", "-s", "-f", "Makefile.pipeline", "MAP=maps/corridor", f"OUT={out}", f"BIN={BIN}",
-           f"MISSION={mission}", "GS=--quiet", str(out / "verify.json"), str(out / "corridor.gpkg")]
+           f"MISSION={mission}", "GS=--quiet", str(out / "verify.json"), str(out / "report.html"),
+           str(out / "corridor.gpkg")]
     subprocess.run(cmd, cwd=SOURCE, check=True, stdout=subprocess.DEVNULL)
 
 
