@@ -90,7 +90,8 @@ std::string base64(std::string_view bytes) {
   }
   if (i < bytes.size()) {
     const bool two = i + 1 < bytes.size();
-    const unsigned v = static_cast<unsigned char>(bytes[i]) << 16 | (two ? static_cast<unsigned char>(bytes[i + 1]) << 8 : 0);
+    const unsigned v = static_cast<unsigned char>(bytes[i]) << 16 |
+                       (two ? static_cast<unsigned char>(bytes[i + 1]) << 8 : 0);
     out += digits[v >> 18];
     out += digits[(v >> 12) & 63];
     out += two ? digits[(v >> 6) & 63] : '=';

@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
         app.add_option("--poses", opt.inputs.poses, "UAV poses (gs-poses/1) → poses.png");
         app.add_option("--plan", opt.inputs.plan, "Team plan (gs-plan/1) → trajectories.png, contamination.png");
         app.add_option("--flight-log", opt.flight, "Flight log CSV of gs-fly → trajectories.png, contamination.png");
-        app.add_option("--flight", opt.summary, "Flight statistics (gs-flight/1, flight.json) → Table I in the report");
+        app.add_option("--flight", opt.summary, "Flight statistics (gs-flight/1, flight.json): Table I in the report");
         app.add_option("--contamination-frames", opt.contamination_frames, "Snapshots in contamination.png")
             ->check(CLI::Range(1, 36));
         app.add_flag("--animation", opt.animation, "Also write flight.gif (needs --plan or --flight-log)");
@@ -56,6 +56,9 @@ int main(int argc, char** argv) {
           throw gs::UsageError("--animation needs --plan or --flight-log");
         if (!opt.html.empty() && opt.inputs.plan.empty() && opt.flight.empty())
           throw gs::UsageError("--html needs --plan or --flight-log");
+        // Only the report has a table to put flight.json in; silently ignoring it would mislead.
+        if (!opt.summary.empty() && opt.html.empty())
+          throw gs::UsageError("--flight is for the report: it needs --html");
         gs::LoadedMap map = gs::load_map(opt.map, opt.max_cells);
         const gs::StageOutputs in = gs::read_stage_outputs(opt.inputs);
         std::optional<std::vector<gs::FlightSample>> flight;

@@ -236,9 +236,8 @@
     function item(kind, colour, text) {
       const li = element("li");
       const sw = element("span", { class: "swatch " + kind });
-      if (kind === "line") sw.style.borderColor = colour;
+      if (kind === "line" || kind === "ring") sw.style.borderColor = colour;
       else sw.style.background = colour;
-      if (kind === "ring") sw.style.borderColor = colour;
       li.appendChild(sw);
       li.appendChild(element("span", {}, text));
       ul.appendChild(li);
