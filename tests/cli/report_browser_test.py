@@ -50,7 +50,8 @@ def expected_model():
     flight = json.loads((OUT / "flight.json").read_text())
     tracks = {}
     with open(OUT / "flight.csv", newline="") as f:
-        for row in csv.DictReader(f):
+        # The first line is the log's provenance (docs/flight.md), not CSV.
+        for row in csv.DictReader(line for line in f if not line.startswith("#")):
             tracks.setdefault(int(row["uav"]), []).append((float(row["t"]), float(row["x"]), float(row["y"])))
     for rows in tracks.values():
         rows.sort()
