@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
+#include "render/svg.h"
 
 namespace gs::render {
 
@@ -83,6 +84,7 @@ Canvas make_canvas(const Terrain25D& terrain, const CanvasSpec& spec) {
   const int legend_x = margin + gc * pw + gc * gap;
   canvas.legend = cv::Rect(legend_x, title_h, legend_w, height - title_h - margin);
 
+  if (svg::Recording* rec = svg::active()) rec->attach(canvas.image);
   draw_text(canvas.image, spec.title, {margin, 28}, 0.75, colour::text, 2);
   if (!spec.subtitle.empty()) draw_text(canvas.image, spec.subtitle, {margin, 48}, 0.45, colour::muted_text);
   return canvas;
@@ -192,6 +194,10 @@ cv::Mat base_map(const Terrain25D& t) {
 }
 
 void draw_cells(cv::Mat& image, const View& view, const cv::Mat& cells, double fade, bool grey) {
+  if (svg::Recording* rec = svg::recording_for(image)) {
+    draw_cells(rec->background(), view, cells, fade, grey);
+    rec->touched(view.rect);
+  }
   const cv::Rect r = view.rect & cv::Rect(0, 0, image.cols, image.rows);
   std::vector<int> col_of(static_cast<size_t>(r.width));
   for (int x = 0; x < r.width; ++x) col_of[static_cast<size_t>(x)] = view.col_at(r.x + x);
@@ -213,6 +219,10 @@ void tint_cells(cv::Mat& image, const View& view, const cv::Mat& mask, Colour co
                 int outline_thickness) {
   if (mask.empty()) return;
   CV_Assert(mask.type() == CV_8U && mask.rows == view.rows && mask.cols == view.cols);
+  if (svg::Recording* rec = svg::recording_for(image)) {
+    tint_cells(rec->background(), view, mask, colour, alpha, outline_thickness);
+    rec->touched(view.rect);
+  }
   const cv::Rect cells = cv::boundingRect(mask);
   if (cells.area() == 0) return;
   // Pixels of the panel that show those cells.
@@ -243,6 +253,14 @@ void tint_cells(cv::Mat& image, const View& view, const cv::Mat& mask, Colour co
 void draw_polyline(cv::Mat& image, const View& view, const std::vector<Point2>& points, Colour colour,
                    int thickness, bool closed) {
   if (points.empty()) return;
+  if (svg::Recording* rec = svg::recording_for(image)) {
+    std::vector<cv::Point2d> px;
+    for (const Point2& p : points) px.push_back(view.pixel(p));
+    if (px.size() == 1)
+      rec->circle(px[0], std::max(1, thickness), &colour, nullptr, 0);
+    else
+      rec->polyline(px, colour, thickness, closed);
+  }
   std::vector<cv::Point> pts;
   pts.reserve(points.size());
   for (const Point2& p : points) pts.push_back(view.fixed(p));
@@ -259,6 +277,11 @@ void draw_dashed(cv::Mat& image, const View& view, const std::vector<Point2>& po
   std::vector<cv::Point2d> pts;
   for (const Point2& p : points) pts.push_back(view.pixel(p));
   if (closed && pts.size() > 2) pts.push_back(pts.front());
+  if (svg::Recording* rec = svg::recording_for(image)) {
+    std::string dashes;
+    for (double v : {dash, gap}) dashes += (dashes.empty() ? "" : " ") + std::to_string(static_cast<int>(std::lround(v)));
+    rec->polyline(pts, colour, thickness, false, dashes);
+  }
   double phase = 0;  // distance into the current dash+gap period
   const double period = dash + gap;
   constexpr double one = 1 << View::kShift;
@@ -282,7 +305,32 @@ void draw_dashed(cv::Mat& image, const View& view, const std::vector<Point2>& po
   }
 }
 
+namespace {
+
+// The SVG form of draw_marker's shapes.
+void record_marker(svg::Recording& rec, cv::Point2d c, Marker marker, Colour colour, double r) {
+  const Colour edge = colour::outline;
+  switch (marker) {
+    case Marker::disc: rec.circle(c, r, &colour, &edge, 1); break;
+    case Marker::ring: rec.circle(c, r, nullptr, &colour, 2); break;
+    case Marker::square: rec.rect({c.x - r, c.y - r, 2 * r, 2 * r}, &colour, &edge, 1); break;
+    case Marker::cross:
+      rec.polyline({{c.x - r, c.y - r}, {c.x + r, c.y + r}}, colour, 2, false);
+      rec.polyline({{c.x - r, c.y + r}, {c.x + r, c.y - r}}, colour, 2, false);
+      break;
+    case Marker::triangle:
+      rec.polygon({{c.x, c.y - r}, {c.x + r, c.y + r * 0.75}, {c.x - r, c.y + r * 0.75}}, colour, &edge, 1);
+      break;
+  }
+}
+
+// Integer picture coordinates are pixel centres for OpenCV, corners in SVG.
+cv::Point2d centre_of(cv::Point p) { return {p.x + 0.5, p.y + 0.5}; }
+
+}  // namespace
+
 void draw_marker(cv::Mat& image, const View& view, double x, double y, Marker marker, Colour colour, int radius) {
+  if (svg::Recording* rec = svg::recording_for(image)) record_marker(*rec, view.pixel(x, y), marker, colour, radius);
   const cv::Point c = view.fixed(x, y);
   const int r = radius << View::kShift;
   const cv::Scalar fill = scalar(colour), edge = scalar(colour::outline);
@@ -316,7 +364,7 @@ void draw_marker(cv::Mat& image, const View& view, double x, double y, Marker ma
 
 void frame_panel(cv::Mat& image, const View& view, const std::string& caption) {
   const cv::Rect& r = view.rect;
-  cv::rectangle(image, cv::Rect(r.x - 1, r.y - 1, r.width + 2, r.height + 2), scalar(colour::panel_frame), 1);
+  stroke_rect(image, cv::Rect(r.x - 1, r.y - 1, r.width + 2, r.height + 2), colour::panel_frame, 1);
   if (caption.empty()) return;
   // Shrunk to the panel's width (down to a size still legible), so that neighbouring panels'
   // captions do not run into each other.
@@ -328,12 +376,54 @@ void frame_panel(cv::Mat& image, const View& view, const std::string& caption) {
 
 void draw_text(cv::Mat& image, const std::string& text, cv::Point origin, double size, Colour colour,
                int thickness) {
+  if (svg::Recording* rec = svg::recording_for(image))
+    rec->text(cv::Point2d(origin.x, origin.y + 0.5), text, size, colour, thickness, text_width(text, size, 1));
   cv::putText(image, text, origin, cv::FONT_HERSHEY_SIMPLEX, size, scalar(colour), thickness, cv::LINE_AA);
 }
 
 int text_width(const std::string& text, double size, int thickness) {
   int baseline = 0;
   return cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, size, thickness, &baseline).width;
+}
+
+}  // namespace gs::render
+
+namespace gs::render {
+
+void draw_segment(cv::Mat& image, cv::Point a, cv::Point b, Colour colour, int thickness) {
+  if (svg::Recording* rec = svg::recording_for(image)) rec->polyline({centre_of(a), centre_of(b)}, colour, thickness, false);
+  cv::line(image, a, b, scalar(colour), thickness, cv::LINE_AA);
+}
+
+void fill_rect(cv::Mat& image, const cv::Rect& r, Colour colour) {
+  if (svg::Recording* rec = svg::recording_for(image)) rec->rect(cv::Rect2d(r), &colour, nullptr, 0);
+  cv::rectangle(image, r, scalar(colour), cv::FILLED);
+}
+
+void stroke_rect(cv::Mat& image, const cv::Rect& r, Colour colour, int thickness) {
+  // OpenCV strokes the pixels on the rectangle's border, inside it.
+  if (svg::Recording* rec = svg::recording_for(image))
+    rec->rect({r.x + thickness / 2.0, r.y + thickness / 2.0, r.width - 1.0 * thickness, r.height - 1.0 * thickness},
+              nullptr, &colour, thickness);
+  cv::rectangle(image, r, scalar(colour), thickness);
+}
+
+void fill_polygon(cv::Mat& image, const std::vector<cv::Point>& points, Colour colour) {
+  if (svg::Recording* rec = svg::recording_for(image)) {
+    std::vector<cv::Point2d> px;
+    for (const cv::Point& p : points) px.push_back(centre_of(p));
+    rec->polygon(px, colour, nullptr, 0);
+  }
+  cv::fillConvexPoly(image, points, scalar(colour), cv::LINE_AA);
+}
+
+void stroke_polygon(cv::Mat& image, const std::vector<cv::Point>& points, Colour colour, int thickness) {
+  if (svg::Recording* rec = svg::recording_for(image)) {
+    std::vector<cv::Point2d> px;
+    for (const cv::Point& p : points) px.push_back(centre_of(p));
+    rec->polyline(px, colour, thickness, true);
+  }
+  cv::polylines(image, points, true, scalar(colour), thickness, cv::LINE_AA);
 }
 
 }  // namespace gs::render

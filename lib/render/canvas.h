@@ -2,6 +2,8 @@
 // Where a map is drawn in a picture and how world data lands on it. Every world → pixel mapping of
 // gs-render goes through View, which inverts GeoTransform (core/raster.h): raster cell (c, r) is the
 // square of pixels [x0 + c·s, x0 + (c+1)·s) × [y0 + r·s, y0 + (r+1)·s) of its panel, north up, x east.
+// Every drawing function here also records its shape while an svg::Recording targets the image
+// (render/svg.h), so a picture drawn through them has its SVG form for free.
 #include <string>
 #include <vector>
 
@@ -105,6 +107,14 @@ void draw_marker(cv::Mat& image, const View& view, double x, double y, Marker ma
 
 // A thin frame around the panel and, when given, a caption in the strip above it.
 void frame_panel(cv::Mat& image, const View& view, const std::string& caption);
+
+// Pixel-space shapes for annotation (legends, keys, frames); integer points are pixel centres.
+void draw_segment(cv::Mat& image, cv::Point a, cv::Point b, Colour colour, int thickness);
+void fill_rect(cv::Mat& image, const cv::Rect& rect, Colour colour);
+void stroke_rect(cv::Mat& image, const cv::Rect& rect, Colour colour, int thickness = 1);
+// A convex polygon, filled or outlined.
+void fill_polygon(cv::Mat& image, const std::vector<cv::Point>& points, Colour colour);
+void stroke_polygon(cv::Mat& image, const std::vector<cv::Point>& points, Colour colour, int thickness = 1);
 
 // Hershey simplex text with its baseline-left corner at `origin`.
 void draw_text(cv::Mat& image, const std::string& text, cv::Point origin, double size, Colour colour,

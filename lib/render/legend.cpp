@@ -97,16 +97,15 @@ void Legend::draw(cv::Mat& image, const cv::Rect& area, const View& view) const 
         continue;
       }
       case Kind::swatch:
-        cv::rectangle(image, cv::Rect(x + 4, y + 1, symbol_w - 8, 14), scalar(e.colour), cv::FILLED);
-        cv::rectangle(image, cv::Rect(x + 4, y + 1, symbol_w - 8, 14), scalar(colour::panel_frame), 1);
+        fill_rect(image, cv::Rect(x + 4, y + 1, symbol_w - 8, 14), e.colour);
+        stroke_rect(image, cv::Rect(x + 4, y + 1, symbol_w - 8, 14), colour::panel_frame, 1);
         break;
       case Kind::line:
-        cv::line(image, {x, mid.y}, {x + symbol_w, mid.y}, scalar(e.colour), e.thickness, cv::LINE_AA);
+        draw_segment(image, {x, mid.y}, {x + symbol_w, mid.y}, e.colour, e.thickness);
         break;
       case Kind::dashed:
         for (int dx = 0; dx < symbol_w; dx += 10)
-          cv::line(image, {x + dx, mid.y}, {x + std::min(symbol_w, dx + 6), mid.y}, scalar(e.colour), e.thickness,
-                   cv::LINE_AA);
+          draw_segment(image, {x + dx, mid.y}, {x + std::min(symbol_w, dx + 6), mid.y}, e.colour, e.thickness);
         break;
       case Kind::marker: {
         // Draw the marker in a one-pixel-per-metre view centred on the symbol.
@@ -123,9 +122,8 @@ void Legend::draw(cv::Mat& image, const cv::Rect& area, const View& view) const 
         draw_text(image, e.label, {x, y + 12}, size, colour::text);
         y += 18;
         const int w = area.width - 16;
-        for (int i = 0; i < w; ++i)
-          cv::line(image, {x + i, y}, {x + i, y + 12}, scalar(e.colours(static_cast<double>(i) / (w - 1))));
-        cv::rectangle(image, cv::Rect(x, y, w, 13), scalar(colour::panel_frame), 1);
+        for (int i = 0; i < w; ++i) fill_rect(image, {x + i, y, 1, 13}, e.colours(static_cast<double>(i) / (w - 1)));
+        stroke_rect(image, cv::Rect(x, y, w, 13), colour::panel_frame, 1);
         draw_text(image, e.low, {x, y + 28}, 0.4, colour::muted_text);
         draw_text(image, e.high, {x + w - text_width(e.high, 0.4), y + 28}, 0.4, colour::muted_text);
         y += 38;
@@ -160,9 +158,9 @@ int draw_scale_bar(cv::Mat& image, cv::Point origin, const View& view, int max_p
   for (int i = 0; i < parts; ++i) {
     const int a = origin.x + w * i / parts, b = origin.x + w * (i + 1) / parts;
     const cv::Rect seg(a, origin.y - h, b - a, h);
-    cv::rectangle(image, seg, scalar(i % 2 ? colour::background : colour::text), cv::FILLED);
+    fill_rect(image, seg, i % 2 ? colour::background : colour::text);
   }
-  cv::rectangle(image, cv::Rect(origin.x, origin.y - h, w, h), scalar(colour::text), 1);
+  stroke_rect(image, cv::Rect(origin.x, origin.y - h, w, h), colour::text, 1);
   draw_text(image, "0", {origin.x - 3, origin.y - h - 5}, 0.4, colour::text);
   const std::string label = format_number(metres) + " m";
   draw_text(image, label, {origin.x + w - text_width(label, 0.4) / 2, origin.y - h - 5}, 0.4, colour::text);
@@ -172,9 +170,9 @@ int draw_scale_bar(cv::Mat& image, cv::Point origin, const View& view, int max_p
 void draw_north_arrow(cv::Mat& image, cv::Point tip, int length) {
   const std::vector<cv::Point> left = {tip, {tip.x - length / 4, tip.y + length}, {tip.x, tip.y + length * 3 / 4}};
   const std::vector<cv::Point> right = {tip, {tip.x + length / 4, tip.y + length}, {tip.x, tip.y + length * 3 / 4}};
-  cv::fillConvexPoly(image, left, scalar(colour::text), cv::LINE_AA);
-  cv::fillConvexPoly(image, right, scalar(colour::background), cv::LINE_AA);
-  cv::polylines(image, right, true, scalar(colour::text), 1, cv::LINE_AA);
+  fill_polygon(image, left, colour::text);
+  fill_polygon(image, right, colour::background);
+  stroke_polygon(image, right, colour::text, 1);
   draw_text(image, "N", {tip.x - text_width("N", 0.5, 1) / 2, tip.y - 6}, 0.5, colour::text, 1);
 }
 
