@@ -48,7 +48,24 @@ struct RenderOptions {
   int animation_max_frames = 300;
   int animation_delay_cs = 10;     // hundredths of a second between GIF frames
   double tail_seconds = 30;        // trajectory tail length in the animation
+  // flight.mp4 (write_pictures writes it when `video` is set and the scene has motion).
+  bool video = false;
+  int video_max_side = 960;        // longest side of a video frame
+  int video_fps = 15;
+  double video_max_seconds = 100;  // the pace is the slowest round one that keeps the video this short
+  // An SVG beside each picture that is mostly lines and symbols (map, sweep, poses, trajectories).
+  bool svg = true;
 };
+
+// How the video plays the mission.
+struct VideoPace {
+  double mission_seconds_per_second = 1;
+  int fps = 15;
+  int frames = 1;       // frames over the mission, first and last instant included
+  int hold_frames = 0;  // the last frame repeated after them
+  std::string label;    // "2 min of mission per second"
+};
+VideoPace video_pace(double mission_seconds, const RenderOptions& options);
 
 struct Picture {
   cv::Mat image;             // CV_8UC3 (BGR)
@@ -74,9 +91,17 @@ Picture render_trajectories(const Scene& scene, const RenderOptions& options);
 // space over time.
 Picture render_contamination(const Scene& scene, const RenderOptions& options,
                              const visibility::DetectionSets& sets);
+// trajectories-per-uav.png: requires scene.plan or scene.flight. Small multiples, one panel per
+// UAV (a few UAVs per panel on teams of more than 48), the others' paths in grey.
+Picture render_trajectory_panels(const Scene& scene, const RenderOptions& options);
 // flight.gif: requires scene.plan or scene.flight. The encoded GIF89a file.
 std::string render_animation(const Scene& scene, const RenderOptions& options,
                              const visibility::DetectionSets& sets, int* frames_out = nullptr);
+
+// flight.mp4: requires scene.plan or scene.flight. Encodes the animation at video_pace into `path`
+// through ffmpeg (render/video.h); errors name `label`. Returns the number of frames.
+int render_video(const Scene& scene, const RenderOptions& options, const visibility::DetectionSets& sets,
+                 const std::string& path, const std::string& label);
 
 // Draws every picture the scene's inputs allow, then, only when all of them succeeded, writes them
 // into `folder` (created if missing), calling `log(line)` once per file. Returns the paths written.

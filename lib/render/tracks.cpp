@@ -24,6 +24,19 @@ void finish(Tracks& tracks) {
 
 }  // namespace
 
+double path_length(const visibility::Trajectory& p) {
+  double d = 0;
+  for (size_t k = 1; k < p.size(); ++k) d += std::hypot(p[k].x - p[k - 1].x, p[k].y - p[k - 1].y);
+  return d;
+}
+
+std::vector<Point2> points_of(const visibility::Trajectory& p) {
+  std::vector<Point2> out;
+  out.reserve(p.size());
+  for (const auto& q : p) out.emplace_back(q.x, q.y);
+  return out;
+}
+
 Tracks tracks_from_flight(const std::vector<FlightSample>& samples) {
   Tracks tracks;
   tracks.from_flight = true;
@@ -70,6 +83,15 @@ Tracks scene_tracks(const Scene& scene) {
   if (scene.flight && !scene.flight->empty()) return tracks_from_flight(*scene.flight);
   if (scene.plan) return tracks_from_plan(*scene.plan);
   throw Error("render: motion pictures need --plan or --flight-log");
+}
+
+PlannedAndFlown planned_and_flown(const Scene& scene, const std::string& picture) {
+  PlannedAndFlown out;
+  out.flown = scene.flight && !scene.flight->empty();
+  if (!scene.plan && !out.flown) throw Error("render: " + picture + " needs --plan or --flight-log");
+  if (scene.plan) out.planned = tracks_from_plan(*scene.plan);
+  if (out.flown) out.flight = tracks_from_flight(*scene.flight);
+  return out;
 }
 
 std::vector<double> snapshot_times(const Tracks& tracks, int count) {

@@ -26,6 +26,19 @@ Tracks tracks_from_plan(const Plan& plan);
 // no UAV has a position.
 Tracks scene_tracks(const Scene& scene);
 
+// The plan's tracks and the flight log's, for the pictures that draw both; throws gs::Error naming
+// `picture` when the scene has neither.
+struct PlannedAndFlown {
+  Tracks planned, flight;  // empty when not given
+  bool flown = false;
+  const Tracks& shown() const { return flown ? flight : planned; }  // the flight when there is one
+};
+PlannedAndFlown planned_and_flown(const Scene& scene, const std::string& picture);
+
+// Length of a path in metres, and its points without their times.
+double path_length(const visibility::Trajectory& path);
+std::vector<Point2> points_of(const visibility::Trajectory& path);
+
 // Times for `count` snapshots evenly from start to end, both included.
 std::vector<double> snapshot_times(const Tracks& tracks, int count);
 

@@ -6,6 +6,8 @@
 #include "core/output.h"
 #include "core/raster_io.h"
 #include "render/render.h"
+#include "render/svg.h"
+#include "render/tracks.h"
 #include "visibility/detection.h"
 
 namespace gs::render {
@@ -20,16 +22,30 @@ std::vector<std::string> write_pictures(const Scene& scene, const RenderOptions&
   struct Still {
     std::string name;
     Picture picture;
+    std::string svg;  // its vector form, when it has one
   };
   std::vector<Still> stills;
-  stills.push_back({"map.png", render_map(scene, options)});
-  if (scene.sweep) stills.push_back({"sweep.png", render_sweep(scene, options)});
+  // Pictures of lines and symbols also get an SVG, recorded while they are drawn (render/svg.h).
+  auto add = [&](std::string name, bool vector, const std::function<Picture()>& draw) {
+    Still s{std::move(name), {}, {}};
+    if (vector && options.svg) {
+      const svg::Recording recording;
+      s.picture = draw();
+      s.svg = recording.document(s.picture.image);
+    } else {
+      s.picture = draw();
+    }
+    stills.push_back(std::move(s));
+  };
+  add("map.png", true, [&] { return render_map(scene, options); });
+  if (scene.sweep) add("sweep.png", true, [&] { return render_sweep(scene, options); });
   std::unique_ptr<visibility::DetectionSets> sets;
   if (scene.poses || motion) sets = std::make_unique<visibility::DetectionSets>(*scene.terrain, scene.mission);
-  if (scene.poses) stills.push_back({"poses.png", render_poses(scene, options, *sets)});
+  if (scene.poses) add("poses.png", true, [&] { return render_poses(scene, options, *sets); });
   if (motion) {
-    stills.push_back({"trajectories.png", render_trajectories(scene, options)});
-    stills.push_back({"contamination.png", render_contamination(scene, options, *sets)});
+    add("trajectories.png", true, [&] { return render_trajectories(scene, options); });
+    add("trajectories-per-uav.png", true, [&] { return render_trajectory_panels(scene, options); });
+    add("contamination.png", false, [&] { return render_contamination(scene, options, *sets); });
   }
   int frames = 0;
   const std::string gif = animation ? render_animation(scene, options, *sets, &frames) : std::string();
@@ -37,6 +53,15 @@ std::vector<std::string> write_pictures(const Scene& scene, const RenderOptions&
   std::error_code ec;
   std::filesystem::create_directories(folder, ec);
   if (ec) throw Error(folder, "cannot create the output folder: " + ec.message());
+  // The video streams into its temporary file; it replaces flight.mp4 only with the others.
+  const bool video = options.video && motion;
+  const std::filesystem::path mp4 = std::filesystem::path(folder) / "flight.mp4";
+  std::unique_ptr<AtomicFile> video_file;
+  int video_frames = 0;
+  if (video) {
+    video_file = std::make_unique<AtomicFile>(mp4);
+    video_frames = render_video(scene, options, *sets, video_file->temporary().string(), mp4.string());
+  }
   std::vector<std::string> written;
   auto note = [&](const std::string& name, const std::string& what) {
     written.push_back((std::filesystem::path(folder) / name).string());
@@ -47,10 +72,21 @@ std::vector<std::string> write_pictures(const Scene& scene, const RenderOptions&
     const Picture& p = s.picture;
     note(s.name, std::to_string(p.image.cols) + " x " + std::to_string(p.image.rows) + " px, " +
                      std::to_string(p.panels.size()) + (p.panels.size() == 1 ? " panel" : " panels"));
+    if (s.svg.empty()) continue;
+    const std::string name = std::filesystem::path(s.name).replace_extension(".svg").string();
+    write_file_atomically((std::filesystem::path(folder) / name).string(), s.svg);
+    note(name, std::to_string(s.svg.size() / 1024) + " KiB");
   }
   if (animation) {
     write_file_atomically((std::filesystem::path(folder) / "flight.gif").string(), gif);
     note("flight.gif", std::to_string(frames) + " frames, " + std::to_string(gif.size() / 1024) + " KiB");
+  }
+  if (video) {
+    video_file->commit();
+    const Tracks tracks = scene_tracks(scene);
+    const VideoPace pace = video_pace(tracks.end - tracks.start, options);
+    note("flight.mp4", std::to_string(video_frames) + " frames at " + std::to_string(pace.fps) + " fps, " +
+                           pace.label + ", " + std::to_string(std::filesystem::file_size(mp4) / 1024) + " KiB");
   }
   return written;
 }

@@ -1,4 +1,5 @@
-// gs-render: a map and any stage's outputs → PNG pictures, and a GIF animation of the flight.
+// gs-render: a map and any stage's outputs → PNG (and SVG) pictures, and the flight as a GIF
+// animation and an MP4 video.
 #include <optional>
 
 #include "core/cli.h"
@@ -15,7 +16,7 @@ int main(int argc, char** argv) {
     std::string map, flight, output;
     gs::StageOutputPaths inputs;
     int contamination_frames = 9;
-    bool animation = false;
+    bool animation = false, video = false;
     size_t max_cells = gs::kDefaultMaxCells;
     gs::MissionOptions mission;
   } opt;
@@ -24,7 +25,7 @@ int main(int argc, char** argv) {
       argc, argv,
       {"gs-render", "Draw the map and whatever stage outputs are given as pictures a person can read.",
        "gs-render --map maps/corridor/map.json --simple simple.json --sweep sweep.json --poses poses.json "
-       "--plan plan.json --flight-log flight.csv --animation -o pictures"},
+       "--plan plan.json --flight-log flight.csv --animation --video -o pictures"},
       [&](CLI::App& app) {
         app.add_option("--map", opt.map, "Map description (gs-map/1)")->required();
         app.add_option("--polygon", opt.inputs.polygon, "Free-space polygon (gs-polygon/1): rings drawn on map.png");
@@ -36,6 +37,8 @@ int main(int argc, char** argv) {
         app.add_option("--contamination-frames", opt.contamination_frames, "Snapshots in contamination.png")
             ->check(CLI::Range(1, 36));
         app.add_flag("--animation", opt.animation, "Also write flight.gif (needs --plan or --flight-log)");
+        app.add_flag("--video", opt.video,
+                     "Also write flight.mp4, the animation as H.264 video through ffmpeg (needs --plan or --flight-log)");
         app.add_option("-o,--output", opt.output, "Folder for the pictures (created if missing)")->required();
         gs::add_max_cells_option(app, opt.max_cells);
         gs::add_mission_options(app, opt.mission, keys);
@@ -43,6 +46,8 @@ int main(int argc, char** argv) {
       [&](gs::ToolContext& ctx) {
         if (opt.animation && opt.inputs.plan.empty() && opt.flight.empty())
           throw gs::UsageError("--animation needs --plan or --flight-log");
+        if (opt.video && opt.inputs.plan.empty() && opt.flight.empty())
+          throw gs::UsageError("--video needs --plan or --flight-log");
         gs::LoadedMap map = gs::load_map(opt.map, opt.max_cells);
         const gs::StageOutputs in = gs::read_stage_outputs(opt.inputs);
         std::optional<std::vector<gs::FlightSample>> flight;
@@ -63,6 +68,7 @@ int main(int argc, char** argv) {
         scene.flight = flight ? &*flight : nullptr;
         gs::render::RenderOptions options;
         options.contamination_frames = opt.contamination_frames;
+        options.video = opt.video;
         gs::render::write_pictures(scene, options, opt.animation, opt.output,
                                    [&](const std::string& line) { ctx.log(line); });
       });
