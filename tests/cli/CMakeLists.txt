@@ -112,3 +112,15 @@ foreach(map corridor corridor-grooves town freiburg)
                        FIXTURES_REQUIRED pipeline_${map} LABELS "pipeline;export")
 endforeach()
 set_tests_properties(export_freiburg PROPERTIES LABELS "pipeline;export;full-size")
+
+# gs-render's files of each pipeline run, read as a viewer would (render_outputs_test.py): SVGs
+# parse as XML with one colour per UAV, flight.mp4 opens in ffprobe with the frames of its pace,
+# is smaller than flight.gif and is encoded again to the same bytes.
+foreach(map corridor freiburg)
+  add_test(NAME render_outputs_${map}
+           COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/render_outputs_test.py ${PROJECT_SOURCE_DIR} ${GS_BIN}
+                   ${CMAKE_BINARY_DIR}/pipeline/${map} ${map} ${CMAKE_BINARY_DIR}/render-outputs/${map})
+  set_tests_properties(render_outputs_${map} PROPERTIES FIXTURES_REQUIRED pipeline_${map} LABELS "pipeline;render"
+                       TIMEOUT 900)
+endforeach()
+set_tests_properties(render_outputs_freiburg PROPERTIES LABELS "pipeline;render;full-size")

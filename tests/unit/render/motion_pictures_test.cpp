@@ -159,9 +159,10 @@ TEST(RenderFiles, WritesEveryPictureFromFiles) {
   std::vector<std::string> lines;
   const auto written = write_pictures(f.scene, options, true, (folder / "out").string(),
                                       [&](const std::string& l) { lines.push_back(l); });
-  EXPECT_EQ(written.size(), 6u);
+  EXPECT_EQ(written.size(), 12u);  // 7 pictures (the GIF included) and 5 SVGs
   EXPECT_EQ(lines.size(), written.size());
-  for (const char* name : {"map.png", "sweep.png", "poses.png", "trajectories.png", "contamination.png"}) {
+  for (const char* name : {"map.png", "sweep.png", "poses.png", "trajectories.png", "trajectories-per-uav.png",
+                           "contamination.png"}) {
     const cv::Mat img = cv::imread((folder / "out" / name).string(), cv::IMREAD_COLOR);
     ASSERT_FALSE(img.empty()) << name;
     EXPECT_LE(std::max(img.cols, img.rows), 1200) << name;
@@ -175,7 +176,7 @@ TEST(RenderFiles, WritesEveryPictureFromFiles) {
   // No temporary files left behind.
   size_t files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(folder / "out")) files += entry.is_regular_file();
-  EXPECT_EQ(files, 6u);
+  EXPECT_EQ(files, 12u);
 }
 
 // The bundled corridor with a synthetic west-to-east sweep: every still picture, the way the tool
@@ -196,8 +197,9 @@ TEST(RenderFiles, BundledCorridorWithASyntheticMission) {
   scene.poses = &poses;
   scene.flight = &flight;
   const auto written = write_pictures(scene, {}, false, (folder / "out").string(), {});
-  EXPECT_EQ(written.size(), 5u);
+  EXPECT_EQ(written.size(), 11u);  // 6 pictures and 5 SVGs
   for (const auto& path : written) {
+    if (std::filesystem::path(path).extension() != ".png") continue;
     const cv::Mat img = cv::imread(path, cv::IMREAD_COLOR);
     ASSERT_FALSE(img.empty()) << path;
     EXPECT_LE(std::max(img.cols, img.rows), 1200) << path;
