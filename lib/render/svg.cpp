@@ -193,7 +193,8 @@ std::string Recording::document(const cv::Mat& image) const {
   attribute(out, "width", image.cols);
   attribute(out, "height", image.rows);
   out += " viewBox=\"0 0 " + std::to_string(image.cols) + " " + std::to_string(image.rows) + "\"";
-  out += " font-family=\"Helvetica, Arial, sans-serif\">\n";
+  // Labels keep their runs of spaces, as the raster layout has them.
+  out += " font-family=\"Helvetica, Arial, sans-serif\" xml:space=\"preserve\">\n";
   out += "<rect width=\"100%\" height=\"100%\" fill=\"" + hex(colour::background) + "\"/>\n";
   const cv::Rect r = raster_ & cv::Rect(0, 0, background_.cols, background_.rows);
   if (r.area() > 0) {

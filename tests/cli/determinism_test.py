@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Same inputs, same bytes: the corridor chain run three times, in three folders, with
 --threads 1, 2 and 2 again for the tools that take --threads (gs-cover, gs-verify); every output
-of every stage (JSON, GeoTIFF, flight log CSV, PNG pictures) must be byte-identical across the
+of every stage (JSON, GeoTIFF, flight log CSV, PNG and SVG pictures) must be byte-identical across the
 runs. Each run feeds its own earlier outputs to its later stages, so a difference anywhere shows.
 
 Usage: determinism_test.py SOURCE_DIR BIN_DIR WORK_DIR"""
@@ -30,7 +30,8 @@ def chain(out: pathlib.Path, threads: int) -> None:
         ["gs-export", "--map", MAP, "--polygon", "polygon.json", "--simple", "simple.json", "--sweep", "sweep.json",
          "--poses", "poses.json", "--plan", "plan.json", "--geojson", "gis", "--missions", "missions",
          "-o", "corridor.gpkg"],
-        # The GIF animation is left out: it alone would take longer than everything else here.
+        # The GIF animation and the video are left out: either alone would take longer than everything
+        # else here. render_outputs_test.py encodes the pipeline's flight.mp4 again and compares bytes.
         ["gs-render", "--map", MAP, "--polygon", "polygon.json", "--simple", "simple.json", "--sweep", "sweep.json",
          "--poses", "poses.json", "--plan", "plan.json", "--flight-log", "flight.csv", "-o", "pictures"],
     ]
