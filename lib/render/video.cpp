@@ -70,7 +70,7 @@ VideoEncoder::VideoEncoder(const std::string& path, const std::string& label, cv
       "ffmpeg", "-nostdin", "-hide_banner", "-loglevel", "error",
       "-f", "rawvideo", "-pix_fmt", "yuv420p", "-video_size", video_size, "-framerate", rate, "-i", "pipe:0",
       // Flat colours and thin lines: x264's animation tuning keeps them crisp at a low rate.
-      "-an", "-c:v", "libx264", "-preset", "medium", "-tune", "animation", "-crf", "24", "-threads", "1",
+      "-an", "-c:v", "libx264", "-preset", "medium", "-tune", "animation", "-crf", "28", "-threads", "1",
       "-pix_fmt", "yuv420p", "-colorspace", "smpte170m", "-color_primaries", "smpte170m",
       "-color_trc", "smpte170m", "-color_range", "tv",
       // No encoder version string, no creation time: same frames, same bytes.
