@@ -1,5 +1,5 @@
-// gs-render: a map and any stage's outputs → PNG pictures, a GIF animation of the flight, and the
-// interactive mission report (one self-contained HTML page).
+// gs-render: a map and any stage's outputs → PNG (and SVG) pictures, the flight as a GIF
+// animation and an MP4 video, and the interactive mission report (one self-contained HTML page).
 #include <optional>
 
 #include "core/cli.h"
@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
     std::string map, flight, summary, output, html;
     gs::StageOutputPaths inputs;
     int contamination_frames = 9;
-    bool animation = false;
+    bool animation = false, video = false;
     size_t max_cells = gs::kDefaultMaxCells;
     gs::MissionOptions mission;
   } opt;
@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
       argc, argv,
       {"gs-render", "Draw the map and whatever stage outputs are given as pictures a person can read.",
        "gs-render --map maps/corridor/map.json --simple simple.json --sweep sweep.json --poses poses.json "
-       "--plan plan.json --flight-log flight.csv --flight flight.json --animation -o pictures --html report.html"},
+       "--plan plan.json --flight-log flight.csv --flight flight.json --animation --video -o pictures --html report.html"},
       [&](CLI::App& app) {
         app.add_option("--map", opt.map, "Map description (gs-map/2)")->required();
         app.add_option("--polygon", opt.inputs.polygon, "Free-space polygon (gs-polygon/1): rings drawn on map.png");
@@ -41,6 +41,8 @@ int main(int argc, char** argv) {
         app.add_option("--contamination-frames", opt.contamination_frames, "Snapshots in contamination.png")
             ->check(CLI::Range(1, 36));
         app.add_flag("--animation", opt.animation, "Also write flight.gif (needs --plan or --flight-log)");
+        app.add_flag("--video", opt.video,
+                     "Also write flight.mp4, the animation as H.264 video through ffmpeg (needs --plan or --flight-log)");
         app.add_option("-o,--output", opt.output, "Folder for the pictures (created if missing)");
         app.add_option("--html", opt.html,
                        "Write the interactive mission report, one self-contained HTML file (needs --plan or "
@@ -59,6 +61,8 @@ int main(int argc, char** argv) {
         // Only the report has a table to put flight.json in; silently ignoring it would mislead.
         if (!opt.summary.empty() && opt.html.empty())
           throw gs::UsageError("--flight is for the report: it needs --html");
+        if (opt.video && opt.inputs.plan.empty() && opt.flight.empty())
+          throw gs::UsageError("--video needs --plan or --flight-log");
         gs::LoadedMap map = gs::load_map(opt.map, opt.max_cells);
         const gs::StageOutputs in = gs::read_stage_outputs(opt.inputs);
         gs::check_stage_outputs_map(opt.inputs, map);
@@ -100,6 +104,7 @@ int main(int argc, char** argv) {
           gs::append_body(doc, gs::render::report_body(scene, options, sets, &frames));
           page = gs::render::report_html(doc, "Mission report: " + scene.caption());
         }
+        options.video = opt.video;
         if (!opt.output.empty())
           gs::render::write_pictures(scene, options, opt.animation, opt.output,
                                      [&](const std::string& line) { ctx.log(line); });
