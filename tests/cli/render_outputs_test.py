@@ -57,7 +57,8 @@ def main() -> int:
             check(len(lines) >= team, f"{svg.name}: a polyline per UAV ({len(lines)} for {team})")
             check(len(strokes) >= team, f"{svg.name}: a colour per UAV ({len(strokes)} for {team})")
 
-    rows = list(csv.DictReader(open(OUT / "flight.csv")))
+    # The first line is the log's provenance (docs/flight.md), not CSV.
+    rows = list(csv.DictReader(line for line in open(OUT / "flight.csv") if not line.startswith("#")))
     times = [float(r["t"]) for r in rows]
     expected = video_frames(max(times) - min(times))
     mp4, gif = PICTURES / "flight.mp4", PICTURES / "flight.gif"
