@@ -19,6 +19,18 @@ configure_file(core/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/vers
 gs_add_module(core DEPS CGAL::CGAL Eigen3::Eigen nlohmann_json::nlohmann_json CLI11::CLI11
               GDAL::GDAL opencv_core opencv_imgproc opencv_imgcodecs Threads::Threads)
 target_include_directories(gs_core PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# The git commit --version shows (never an output: golden files stay the same across commits).
+# Found anew at every build by a script that rewrites the header only when the commit changes;
+# only core/version_info.cpp includes it, compiled on its own (outside the unity batches), so a
+# new commit recompiles that one file and relinks the tools.
+set(GS_COMMIT_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/core/git_commit.h)
+add_custom_target(gs_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${GS_COMMIT_HEADER}
+          -P ${PROJECT_SOURCE_DIR}/cmake/git_commit.cmake
+  BYPRODUCTS ${GS_COMMIT_HEADER}
+  VERBATIM)
+add_dependencies(gs_core gs_git_commit)
+set_source_files_properties(core/version_info.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 gs_add_module(visibility DEPS gs_core)
 gs_add_module(polygonize DEPS gs_core)
 gs_add_module(simplify DEPS gs_core)
