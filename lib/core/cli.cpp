@@ -1,7 +1,9 @@
 #include "core/cli.h"
 
+#include <sys/ioctl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <clocale>
 #include <cmath>
@@ -12,35 +14,126 @@
 
 #include "core/error.h"
 #include "core/number.h"
-#include "core/version.h"
+#include "core/version_info.h"
 
 namespace gs {
 
-Progress::Progress(bool enabled, std::string label, size_t total)
-    : enabled_(enabled && ::isatty(STDERR_FILENO)), label_(std::move(label)), total_(total) {}
+namespace {
 
-Progress::~Progress() {
-  if (enabled_ && last_percent_ >= 0) std::cerr << "\n";
+int terminal_columns() {
+  winsize size{};
+  if (::ioctl(STDERR_FILENO, TIOCGWINSZ, &size) == 0 && size.ws_col > 0) return size.ws_col;
+  return 80;
 }
 
-void Progress::update(size_t done) {
-  if (!enabled_ || total_ == 0) return;
-  int percent = static_cast<int>(100 * std::min(done, total_) / total_);
-  if (percent == last_percent_) return;
-  last_percent_ = percent;
-  constexpr int width = 30;
-  int filled = percent * width / 100;
-  std::cerr << "\r" << label_ << " [" << std::string(filled, '#') << std::string(width - filled, ' ')
-            << "] " << percent << "%" << std::flush;
+// The progress style (see cli.h): --progress, else GS_PROGRESS, else none with --quiet and auto
+// without. An unknown GS_PROGRESS is a usage error rather than ignored, so that a typo does not
+// leave a CI log full of bars.
+ProgressStyle progress_style(bool quiet, const std::string& flag) {
+  std::string value = flag;
+  if (value.empty()) {
+    const char* env = std::getenv("GS_PROGRESS");
+    value = env ? env : "";
+    if (value.empty() && quiet) return ProgressStyle::none;
+    if (value != "" && value != "auto" && value != "bar" && value != "lines" && value != "none")
+      throw UsageError("GS_PROGRESS: must be auto, bar, lines or none, got \"" + value + "\"");
+  }
+  if (value == "none") return ProgressStyle::none;
+  if (value == "bar") return ProgressStyle::bar;
+  if (value == "lines") return ProgressStyle::lines;
+  return ::isatty(STDERR_FILENO) ? ProgressStyle::bar : ProgressStyle::lines;
+}
+
+}  // namespace
+
+std::string format_duration(double seconds) {
+  const long long s = std::llround(std::max(0.0, seconds));
+  char text[48];
+  if (s < 60)
+    std::snprintf(text, sizeof text, "%lld s", s);
+  else if (s < 3600)
+    std::snprintf(text, sizeof text, "%lld min %02lld s", s / 60, s % 60);
+  else
+    std::snprintf(text, sizeof text, "%lld h %02lld min", s / 3600, (s % 3600) / 60);
+  return text;
+}
+
+Progress::Progress(ProgressStyle style, std::string label)
+    : style_(style), label_(std::move(label)), start_(Clock::now()) {}
+
+Progress::~Progress() { finish(); }
+
+ProgressSink Progress::sink() {
+  if (style_ == ProgressStyle::none) return {};
+  return [this](size_t done, size_t total) { update(done, total); };
+}
+
+void Progress::update(size_t done, size_t total) {
+  if (style_ == ProgressStyle::none || total == 0) return;
+  const Clock::time_point now = Clock::now();
+  const int64_t now_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(now.time_since_epoch()).count();
+  const bool complete = done >= total;
+  // Workers report often; most reports end here, without taking the lock.
+  if (!complete && now_ns < next_draw_ns_.load(std::memory_order_relaxed)) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (finished_ || complete_) return;
+  // The clock starts at the first report, not when the bar was made: reading the inputs between
+  // the two would otherwise count as work and spoil the ETA.
+  if (!started_) {
+    started_ = true;
+    start_ = now;
+  }
+  next_draw_ns_.store(now_ns + 100'000'000, std::memory_order_relaxed);  // ten draws a second
+  const double fraction = complete ? 1.0 : static_cast<double>(done) / static_cast<double>(total);
+  const int percent = static_cast<int>(100 * fraction);
+  const double elapsed = std::chrono::duration<double>(now - start_).count();
+  // Linear extrapolation, once there is something to extrapolate from.
+  const double eta = fraction >= 0.01 && elapsed >= 0.5 ? elapsed * (1 - fraction) / fraction : -1;
+  complete_ = complete;
+  if (style_ == ProgressStyle::bar) {
+    draw_bar(percent, elapsed, eta);
+    return;
+  }
+  const int decile = percent / 10;
+  if (decile <= last_decile_ || elapsed < 1.0) return;
+  last_decile_ = decile;
+  std::string line = label_ + ": " + std::to_string(decile * 10) + "%";
+  if (complete)
+    line += " (" + format_duration(elapsed) + ")";
+  else if (eta >= 0)
+    line += " (ETA " + format_duration(eta) + ")";
+  std::cerr << line << "\n" << std::flush;
+}
+
+void Progress::draw_bar(int percent, double elapsed, double eta) {
+  std::string tail = " " + std::to_string(percent) + "%";
+  if (eta >= 0) tail += " ETA " + format_duration(eta);
+  // The line must stay shorter than the terminal, or "\r" would redraw only its last row.
+  const int room = terminal_columns() - 1 - static_cast<int>(label_.size() + tail.size()) - 3;
+  const int width = std::min(30, room);
+  std::string line = "\r" + label_;
+  if (width >= 10) {
+    const int filled = percent * width / 100;
+    line += " [" + std::string(filled, '#') + std::string(width - filled, ' ') + "]";
+  }
+  line += tail + "\033[K";
+  std::cerr << line << std::flush;
+  drawn_ = true;
+}
+
+void Progress::finish() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (finished_) return;
+  finished_ = true;
+  // The bar goes once the work is done: what stays on the terminal are the tools' own lines.
+  if (style_ == ProgressStyle::bar && drawn_) std::cerr << "\r\033[K" << std::flush;
 }
 
 void ToolContext::log(const std::string& line) const {
   if (!quiet_) std::cerr << tool_ << ": " << line << "\n";
 }
 
-Progress ToolContext::progress(const std::string& label, size_t total) const {
-  return Progress(!quiet_, tool_ + ": " + label, total);
-}
+Progress ToolContext::progress(const std::string& label) const { return Progress(progress_, tool_ + ": " + label); }
 
 namespace {
 
@@ -90,9 +183,15 @@ int run_tool(int argc, char** argv, const ToolInfo& info,
     CLI::App app(std::string(info.summary), name);
     app.footer(std::string("Example:\n  ") + info.example +
                "\n\nExit status: 0 ok, 1 bad data or failure, 2 usage.");
-    app.set_version_flag("--version", name + " " + kVersion);
+    app.set_version_flag("--version", [name] { return version_text(name); },
+                         "Print the version, the git commit and the library versions, and exit");
     bool quiet = false;
-    app.add_flag("-q,--quiet", quiet, "No progress or log lines on stderr");
+    app.add_flag("-q,--quiet", quiet, "No log lines on stderr, and no progress unless --progress or GS_PROGRESS asks");
+    std::string progress;
+    app.add_option("--progress", progress,
+                   "Progress of long stages on stderr: auto (a bar on a terminal, else a line per 10 % once a "
+                   "stage has run 1 s), bar, lines or none; default: $GS_PROGRESS, else auto (none with --quiet)")
+        ->check(CLI::IsMember({"auto", "bar", "lines", "none"}));
     define(app);
     try {
       app.parse(argc, argv);
@@ -109,7 +208,7 @@ int run_tool(int argc, char** argv, const ToolInfo& info,
       error_line(std::string(e.what()) + " (see " + name + " --help)");
       return 2;
     }
-    ToolContext context(name, quiet);
+    ToolContext context(name, quiet, progress_style(quiet, progress));
     body(context);
     return 0;
   } catch (const UsageError& e) {
