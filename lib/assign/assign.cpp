@@ -69,7 +69,12 @@ Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission&
   // Pass 1: who takes which pose. The matrix uses where each UAV last held a pose (or launched):
   // that is where its flight to the new pose starts in the cost model, whenever it is flown.
   std::vector<std::vector<int>> chosen(steps, std::vector<int>(n, -1));
+  // Pass 1 is a small part of the time when pass 2 certifies (on Freiburg), all of it when not.
+  const double pass1_share = options.certify ? 0.15 : 0.5;
+  const ProgressSink pass1_progress = progress_part(options.progress, 0, pass1_share);
+  const ProgressSink pass2_progress = progress_part(options.progress, pass1_share, 1);
   for (size_t t = 0; t < steps; ++t) {
+    report_progress(pass1_progress, t, steps);
     const auto& targets = poses.steps[t].poses;
     if (t == 0 && !explicit_launch) {
       for (size_t i = 0; i < targets.size(); ++i) chosen[t][i] = static_cast<int>(i);
@@ -129,6 +134,7 @@ Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission&
   std::vector<int> phase(n);
   std::vector<char> lockstep(n);
   for (size_t t = 0; t < steps; ++t) {
+    report_progress(pass2_progress, t, steps);
     const auto& targets = poses.steps[t].poses;
     const bool moves = t > 0 || explicit_launch;
     for (size_t i = 0; i < n; ++i) {
@@ -262,6 +268,7 @@ Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission&
   }
   plan.planned_mission_time = step_start;
   plan.planned_total_distance = distance;
+  report_progress(options.progress, 1, 1);
   return plan;
 }
 

@@ -24,6 +24,8 @@ struct AssignOptions {
   // the terrain's reachable free space E.
   bool certify = true;
   certify::CertifyOptions certificate;
+  // Told the steps assigned and timed so far (core/progress.h); no effect on the plan.
+  ProgressSink progress;
 };
 
 // Travel times (seconds) from each position to each pose under the shared motion model

@@ -53,6 +53,8 @@ struct CertifyOptions {
   double tolerance = kDefaultTolerance;  // metres, ≥ 0
   int threads = 0;                       // footprint intersections (0: one per core)
   size_t max_failures = 50;              // failed transitions listed in full (all are counted)
+  // certify_plan tells it the steps checked so far (core/progress.h); no effect on the report.
+  ProgressSink progress;
 };
 
 // A failed transition: contamination that the ideal state of `step` does not have.

@@ -347,6 +347,7 @@ CertificateReport certify_plan(const visibility::DetectionSets& sets, const Plan
   std::vector<int> phases(n);
   std::vector<Point2> previous = start;
   for (size_t t = launched ? 0 : 1; t < steps; ++t) {
+    report_progress(options.progress, t, steps);
     std::vector<Point2> targets = waypoints_of(t);
     if (targets == previous) continue;  // nobody moves: nothing to certify
     ++report.transitions;
@@ -364,6 +365,7 @@ CertificateReport certify_plan(const visibility::DetectionSets& sets, const Plan
   report.waves = certifier.waves_checked();
   report.ideal_final_cells = certifier.ideal_cells(&report.ideal_final_cell);
   report.certificate = report.failure_count == 0 && report.ideal_final_cells == 0;
+  report_progress(options.progress, steps, steps);
   return report;
 }
 

@@ -2,6 +2,7 @@
 
 #include "core/cli.h"
 #include "core/error.h"
+#include "core/number.h"
 
 namespace gs {
 namespace {
@@ -113,9 +114,13 @@ MapSpec read_map_spec(const std::filesystem::path& map_json) {
   return spec;
 }
 
-void add_mission_options(CLI::App& app, MissionOptions& options, const std::vector<std::string>& keys) {
-  app.add_option("--mission", options.mission_file, "Mission parameters file (gs-mission/1)")
+void add_mission_options(CLI::App& app, MissionOptions& options, const std::vector<std::string>& keys,
+                         bool reads_map) {
+  app.add_option("--mission", options.mission_file,
+                 reads_map ? "Mission parameters file (gs-mission/1); default: the map's \"mission\", if any"
+                           : "Mission parameters file (gs-mission/1); default: none (built-in values)")
       ->check(CLI::ExistingFile);
+  const Mission built_in;
   for (const auto& p : mission_parameters()) {
     bool wanted = false;
     for (const auto& k : keys) wanted = wanted || k == p.key;
@@ -123,7 +128,8 @@ void add_mission_options(CLI::App& app, MissionOptions& options, const std::vect
     std::string key = p.key;
     auto* opt = app.add_option_function<double>(
         "--" + flag_name(p.key), [&options, key](const double& v) { options.flags[key] = v; },
-        std::string(p.description) + " [" + p.unit + "]");
+        std::string(p.description) + " [" + p.unit + "]; default: --mission, else " +
+            (reads_map ? "the map's mission file, else " : "") + shortest(built_in.*(p.member)) + " " + p.unit);
     const bool may_be_zero = key == "line_step" || key == "cover_margin" || key == "cover_band";
     opt->check(may_be_zero ? non_negative_number() : positive_number());
   }

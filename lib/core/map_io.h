@@ -27,12 +27,15 @@ struct MissionParameter {
 const std::vector<MissionParameter>& mission_parameters();
 
 // --mission FILE plus one flag per named parameter. Precedence, lowest first: built-in defaults,
-// the map's own mission file, --mission, flags.
+// the map's own mission file, --mission, flags. --help says so for every flag, with the built-in
+// default and its unit; `reads_map` is false for the tools that read no map (gs-simplify,
+// gs-sweep: their flags default to --mission, then the built-in value).
 struct MissionOptions {
   std::string mission_file;
   std::map<std::string, double> flags;
 };
-void add_mission_options(CLI::App& app, MissionOptions& options, const std::vector<std::string>& keys);
+void add_mission_options(CLI::App& app, MissionOptions& options, const std::vector<std::string>& keys,
+                         bool reads_map = true);
 Mission resolve_mission(const MissionOptions& options, const MapSpec* map);
 
 // The mission parameters each stage reads: "polygonize", "simplify", "sweep", "cover", "assign",

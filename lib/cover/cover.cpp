@@ -289,10 +289,10 @@ std::vector<Cell> cover_line(const visibility::DetectionSets& sets, const std::v
 
 namespace {
 
-// Runs fn(t) for every step on `threads` threads; rethrows the error a single thread would have
-// met first.
+// Runs fn(t) for every step on `threads` threads, advancing `done` after each; rethrows the error a
+// single thread would have met first.
 template <class Fn>
-void for_each_step(size_t steps, int threads, const Fn& fn) {
+void for_each_step(size_t steps, int threads, ProgressCounter& done, const Fn& fn) {
   std::vector<std::exception_ptr> errors(steps);
   std::atomic<size_t> next{0};
   auto work = [&] {
@@ -302,6 +302,7 @@ void for_each_step(size_t steps, int threads, const Fn& fn) {
       } catch (...) {
         errors[t] = std::current_exception();
       }
+      done.advance();
     }
   };
   threads = static_cast<int>(std::min<size_t>(static_cast<size_t>(std::max(threads, 1)), std::max<size_t>(steps, 1)));
@@ -323,12 +324,26 @@ PoseSet cover_sweep(const visibility::DetectionSets& sets, const SweepPlan& swee
   const size_t steps = sweep.steps.size();
   const int threads = options.threads > 0 ? options.threads
                                           : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  // One bar over the passes, each weighted by its share of the time on Freiburg: rasterising is
+  // quick, covering the lines and what they passed over take most of it, the cells no pose sees
+  // (one pass over E against every line cell) the rest.
+  const bool swept_pass = options.swept_line > 0;
+  const double w_lines = 0.02, w_cover = swept_pass ? 0.45 : 0.9, w_swept = swept_pass ? 0.45 : 0;
+  const double w_unseen = options.unseen_cells ? 0.08 : 0;
+  const double w_total = w_lines + w_cover + w_swept + w_unseen;
+  const ProgressSink lines_progress = progress_part(options.progress, 0, w_lines / w_total);
+  const ProgressSink cover_progress = progress_part(options.progress, w_lines / w_total, (w_lines + w_cover) / w_total);
+  const ProgressSink swept_progress =
+      progress_part(options.progress, (w_lines + w_cover) / w_total, (w_lines + w_cover + w_swept) / w_total);
+  const ProgressSink unseen_progress = progress_part(options.progress, (w_total - w_unseen) / w_total, 1);
+  ProgressCounter lines_done(lines_progress, steps), cover_done(cover_progress, steps),
+      swept_done(swept_progress, steps);
   // Every line as cells, continued into E at its ends, and whether it gets poses: zero-length lines
   // guard nothing (their gap is empty, cost 0) and get none, unless the step has nothing else
   // (L(1), the root: the team gathers there).
   std::vector<std::vector<std::vector<LineCell>>> lines(steps);
   std::vector<std::vector<char>> posed(steps);
-  for_each_step(steps, threads, [&](size_t t) {
+  for_each_step(steps, threads, lines_done, [&](size_t t) {
     const SweepStep& step = sweep.steps[t];
     const bool all_zero = std::all_of(step.lines.begin(), step.lines.end(),
                                       [](const SweepLine& l) { return zero_length(l.points); });
@@ -360,7 +375,7 @@ PoseSet cover_sweep(const visibility::DetectionSets& sets, const SweepPlan& swee
          static_cast<int>(l)});
   };
   // 1. Each line with its band and what its ends passed over.
-  for_each_step(steps, threads, [&](size_t t) {
+  for_each_step(steps, threads, cover_done, [&](size_t t) {
     const std::vector<Cell> previous =
         options.swept_ends > 0 && t > 0 ? cells_of_step(t - 1) : std::vector<Cell>{};
     for (size_t l = 0; l < lines[t].size(); ++l) {
@@ -383,7 +398,7 @@ PoseSet cover_sweep(const visibility::DetectionSets& sets, const SweepPlan& swee
     // The drift in whole cells, rounded down so that it is no more than the margin along the axes
     // (diagonal drifts are rounded to the nearest whole cell: at one cell, √2 cells).
     const int drift = std::max(1, static_cast<int>(std::floor(options.line.margin / terrain.geo.resolution + 1e-9)));
-    for_each_step(steps, threads, [&](size_t t) {
+    for_each_step(steps, threads, swept_done, [&](size_t t) {
       if (t == 0) return;
       const std::vector<Cell> previous = cells_of_step(t - 1);
       auto seen_by = [&](const std::vector<Cell>& poses, const Cell& c) {
@@ -425,7 +440,8 @@ PoseSet cover_sweep(const visibility::DetectionSets& sets, const SweepPlan& swee
     for (size_t t = 0; t < steps; ++t)
       for (const Cell& p : chosen[t]) sets.at(p).for_each([&](Cell c) { seen.at(c.col, c.row) = 1; });
     std::map<std::pair<size_t, size_t>, std::vector<Cell>> orphans;  // (step, line) -> cells
-    for (int r = 0; r < terrain.height.rows; ++r)
+    for (int r = 0; r < terrain.height.rows; ++r) {
+      report_progress(unseen_progress, static_cast<size_t>(r), static_cast<size_t>(terrain.height.rows) + 1);
       for (int c = 0; c < terrain.height.cols; ++c) {
         const Cell x{c, r};
         if (seen[x] || !terrain.reachable.inside(x) || !terrain.reachable[x] || !traversable(terrain.terrain[x])) continue;
@@ -444,6 +460,7 @@ PoseSet cover_sweep(const visibility::DetectionSets& sets, const SweepPlan& swee
           }
         if (best < std::numeric_limits<double>::infinity()) orphans[at].push_back(x);
       }
+    }
     for (auto& [where, cells] : orphans) {
       std::vector<Cell> more;
       cover_the_rest(sets, lines[where.first][where.second], std::move(cells), more);
@@ -452,6 +469,7 @@ PoseSet cover_sweep(const visibility::DetectionSets& sets, const SweepPlan& swee
   }
   for (const PoseStep& s : result.steps)
     result.team_size = std::max(result.team_size, static_cast<int>(s.poses.size()));
+  report_progress(options.progress, 1, 1);
   return result;
 }
 

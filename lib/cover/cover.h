@@ -61,6 +61,7 @@
 // Steps are independent and computed in parallel; the result does not depend on the thread count.
 #include "core/formats.h"
 #include "core/mission.h"
+#include "core/progress.h"
 #include "core/raster.h"
 #include "visibility/detection.h"
 
@@ -95,6 +96,8 @@ struct CoverOptions {
   // Also see, once, every cell of E that no pose sees otherwise, at the last step whose lines pass
   // closest to it (part 4 above).
   bool unseen_cells = false;
+  // Told how far the cover has got (steps of each pass; core/progress.h); no effect on the poses.
+  ProgressSink progress;
 };
 
 // The options the pipeline uses: margin = mission.cover_margin, band = mission.cover_band,

@@ -143,6 +143,7 @@ FlightResult fly_plan(const Plan& plan, const Terrain25D& terrain, const Mission
     const std::vector<GroupTiming> timing = step_timings(transfers, phases, lockstep);
     for (size_t i = 0; i < n; ++i) uavs[i].group = timing[i];
     result.step_start[step] = t;
+    report_progress(opt.progress, step, steps);
     deadline = t;
     release(t);
   };
@@ -268,6 +269,7 @@ FlightResult fly_plan(const Plan& plan, const Terrain25D& terrain, const Mission
   summary.min_separation = std::sqrt(min_separation);
   summary.max_reference_deviation = max_deviation;
   if (result.physics_steps == 0) result.min_rotor_thrust = result.max_rotor_thrust = 0;
+  report_progress(opt.progress, steps, steps);
   return result;
 }
 

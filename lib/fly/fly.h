@@ -8,6 +8,7 @@
 #include "core/formats.h"
 #include "core/mission.h"
 #include "core/motion.h"
+#include "core/progress.h"
 #include "core/raster.h"
 #include "fly/quadrotor.h"
 
@@ -26,6 +27,8 @@ struct FlyOptions {
   double step_time_factor = 3.0;
   double step_time_margin = 60.0;   // s
   double divergence_distance = 20.0;  // m
+  // Told the steps reached so far (core/progress.h); no effect on the flight.
+  ProgressSink progress;
 };
 
 struct FlightResult {

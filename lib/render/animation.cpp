@@ -93,6 +93,7 @@ std::string render_animation(const Scene& scene, const RenderOptions& options, c
     draw_text(frame, cleared, {clock.x + 6, clock.y + 38}, 0.45, colour::text);
     last = quantizer.apply(frame);
     encoder.add_frame(last, delay);
+    report_progress(options.progress, static_cast<size_t>(encoder.frames()), times.size());
   });
   if (!last.empty()) encoder.add_frame(last, 200);  // hold the end for two seconds
   if (frames_out) *frames_out = encoder.frames();

@@ -12,6 +12,7 @@
 
 #include "core/formats.h"
 #include "core/mission.h"
+#include "core/progress.h"
 #include "core/raster.h"
 #include "render/canvas.h"
 
@@ -48,6 +49,9 @@ struct RenderOptions {
   int animation_max_frames = 300;
   int animation_delay_cs = 10;     // hundredths of a second between GIF frames
   double tail_seconds = 30;        // trajectory tail length in the animation
+  // write_pictures tells it how far it has got: each still picture, then each animation frame
+  // (core/progress.h). No effect on the pictures.
+  ProgressSink progress;
 };
 
 struct Picture {

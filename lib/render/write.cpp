@@ -22,17 +22,26 @@ std::vector<std::string> write_pictures(const Scene& scene, const RenderOptions&
     Picture picture;
   };
   std::vector<Still> stills;
-  stills.push_back({"map.png", render_map(scene, options)});
-  if (scene.sweep) stills.push_back({"sweep.png", render_sweep(scene, options)});
+  // The stills take about as long as the animation's frames on Freiburg (both replay the flight).
+  const size_t still_count = 1 + (scene.sweep ? 1 : 0) + (scene.poses ? 1 : 0) + (motion ? 2 : 0);
+  const ProgressSink stills_progress = progress_part(options.progress, 0, animation ? 0.5 : 1);
+  auto add = [&](const char* name, Picture picture) {
+    stills.push_back({name, std::move(picture)});
+    report_progress(stills_progress, stills.size(), still_count);
+  };
+  add("map.png", render_map(scene, options));
+  if (scene.sweep) add("sweep.png", render_sweep(scene, options));
   std::unique_ptr<visibility::DetectionSets> sets;
   if (scene.poses || motion) sets = std::make_unique<visibility::DetectionSets>(*scene.terrain, scene.mission);
-  if (scene.poses) stills.push_back({"poses.png", render_poses(scene, options, *sets)});
+  if (scene.poses) add("poses.png", render_poses(scene, options, *sets));
   if (motion) {
-    stills.push_back({"trajectories.png", render_trajectories(scene, options)});
-    stills.push_back({"contamination.png", render_contamination(scene, options, *sets)});
+    add("trajectories.png", render_trajectories(scene, options));
+    add("contamination.png", render_contamination(scene, options, *sets));
   }
   int frames = 0;
-  const std::string gif = animation ? render_animation(scene, options, *sets, &frames) : std::string();
+  RenderOptions animation_options = options;
+  animation_options.progress = progress_part(options.progress, 0.5, 1);
+  const std::string gif = animation ? render_animation(scene, animation_options, *sets, &frames) : std::string();
 
   std::error_code ec;
   std::filesystem::create_directories(folder, ec);

@@ -157,12 +157,13 @@ struct Solver {
 
 }  // namespace
 
-ChoiceSetResult solve_choice_sets(const CostModel& costs) {
+ChoiceSetResult solve_choice_sets(const CostModel& costs, const ProgressSink& progress) {
   const int n = costs.size();
   Solver s{costs, n, std::vector<std::vector<Profile>>(static_cast<size_t>(n) * n)};
   for (int i = 0; i < n; ++i) s.at(i, 0) = {Profile{costs.block(i - 1, i), {}, -1, -1, -1}};
   ChoiceSetResult res;
   for (int k = 1; k < n; ++k) {
+    report_progress(progress, static_cast<size_t>(k - 1), static_cast<size_t>(n - 1));
     ChoiceSetStats st;
     st.subset_size = k;
     size_t total = 0;

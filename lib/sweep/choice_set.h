@@ -43,6 +43,6 @@ struct ChoiceSetResult {
   std::vector<ChoiceSetStats> stats;  // per subset size k = 1..n−1
 };
 
-ChoiceSetResult solve_choice_sets(const CostModel& costs);
+ChoiceSetResult solve_choice_sets(const CostModel& costs, const ProgressSink& progress = {});
 
 }  // namespace gs::sweep

@@ -9,7 +9,7 @@
 
 namespace gs::sweep {
 
-OrderResult solve_exact(const CostModel& costs, size_t max_edges) {
+OrderResult solve_exact(const CostModel& costs, size_t max_edges, const ProgressSink& progress) {
   const int n = costs.size();
   if (static_cast<size_t>(n) > max_edges || n > 26)
     throw Error("exact method handles at most " + std::to_string(std::min<size_t>(max_edges, 26)) +
@@ -48,6 +48,7 @@ OrderResult solve_exact(const CostModel& costs, size_t max_edges) {
     return bs - blk[a * n + b] + spl[(static_cast<size_t>(o) * n + a) * n + b];
   };
   for (Mask s = full - 1; s >= 1; --s) {
+    if ((s & 0xffff) == 0) report_progress(progress, full - s, full);
     double bs = blocking(s), best = kInfinity;
     for (Mask free = full & ~s; free; free &= free - 1) {
       int o = std::countr_zero(free);

@@ -3,6 +3,7 @@
 // the best sweep is a bottleneck path through the lattice of subsets, O(2^n n) states×moves.
 #include <vector>
 
+#include "core/progress.h"
 #include "sweep/costs.h"
 
 namespace gs::sweep {
@@ -13,7 +14,8 @@ struct OrderResult {
   double cost = 0;  // max μ (2D)
 };
 
-// Throws gs::Error when the polygon has more than max_edges edges.
-OrderResult solve_exact(const CostModel& costs, size_t max_edges);
+// Throws gs::Error when the polygon has more than max_edges edges. `progress` is told the subsets
+// solved (2^n of them).
+OrderResult solve_exact(const CostModel& costs, size_t max_edges, const ProgressSink& progress = {});
 
 }  // namespace gs::sweep

@@ -50,11 +50,11 @@ SweepPlan plan_sweep(const BridgedPolygon& polygon, const SweepOptions& options)
     if (polygon.size() > options.exact_max_edges)
       throw Error("exact method handles at most " + std::to_string(options.exact_max_edges) +
                   " edges, polygon has " + std::to_string(polygon.size()) + "; use --method choice-set");
-    OrderResult r = solve_exact(costs, options.exact_max_edges);
+    OrderResult r = solve_exact(costs, options.exact_max_edges, options.progress);
     plan.root = r.root;
     plan.order = r.order;
   } else if (options.method == "choice-set") {
-    ChoiceSetResult r = solve_choice_sets(costs);
+    ChoiceSetResult r = solve_choice_sets(costs, options.progress);
     plan.root = r.best.root;
     plan.order = r.best.order;
     plan.profile_stats = r.stats;

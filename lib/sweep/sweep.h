@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/formats.h"
+#include "core/progress.h"
 
 namespace gs::sweep {
 
@@ -16,6 +17,8 @@ struct SweepOptions {
   int given_root = -1;
   std::vector<int> given_order;
   bool motion = true;                 // compute SweepPlan::steps
+  // Told how far the order's search has got (core/progress.h); no effect on the plan.
+  ProgressSink progress;
 };
 
 // Throws gs::Error unless the polygon is weakly simple: at least 3 finite vertices, no edge of zero

@@ -128,6 +128,7 @@ VerifyReport verify_trajectories(const Terrain25D& terrain, const Mission& missi
   std::vector<uint32_t> turned(terrain.height.size(), kNever);
   visibility::ReplayOptions ro;
   ro.threads = options.threads;
+  ro.progress = options.progress;
   ro.on_sample = [&](const visibility::ContaminationReplay& engine) {
     if (!engine.newly_contaminated().empty()) {
       ++report.recontamination_events;

@@ -23,6 +23,8 @@ struct VerifyOptions {
   double gap_distance = 0;
   // Called after every replay sample (e.g. by gs-render to draw contamination over time).
   std::function<void(const visibility::ContaminationReplay&)> on_sample;
+  // Told how far the replay has got (core/progress.h); no effect on the report.
+  ProgressSink progress;
 };
 
 // How contamination first got back into cleared space. The entry cell is where it came in (the

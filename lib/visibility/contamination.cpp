@@ -220,6 +220,9 @@ ReplayResult replay_contamination(const DetectionSets& sets, const std::vector<T
                                   const ReplayOptions& options) {
   const Terrain25D& terrain = sets.terrain();
   const double res = terrain.geo.resolution;
+  // Precomputing the detection sets takes about as long as the replay on Freiburg (gs-verify of
+  // its flight log), so each gets half the bar.
+  const double replay_from = options.precompute ? 0.5 : 0;
   if (options.precompute) {
     // First pass: the cells the UAVs visit, so their detection sets are computed in parallel.
     Grid<uint8_t> seen(terrain.height.cols, terrain.height.rows, 0);
@@ -239,8 +242,18 @@ ReplayResult replay_contamination(const DetectionSets& sets, const std::vector<T
           }
         },
         options.max_samples);
-    sets.precompute(cells, options.threads);
+    sets.precompute(cells, options.threads, progress_part(options.progress, 0, replay_from));
   }
+  // The replay's progress is the mission time replayed, in milliseconds; told every 256 samples
+  // (a long flight has millions).
+  const ProgressSink replay_progress = progress_part(options.progress, replay_from, 1);
+  double first = std::numeric_limits<double>::infinity(), last = -first;
+  for (const Trajectory& tr : trajectories)
+    if (!tr.empty()) {
+      first = std::min(first, tr.front().t);
+      last = std::max(last, tr.back().t);
+    }
+  const size_t span_ms = last > first ? static_cast<size_t>(std::ceil((last - first) * 1000)) : 0;
   ReplayResult result;
   ContaminationReplay engine(sets, trajectories.size());
   result.free_cells = engine.free_cells();
@@ -254,8 +267,11 @@ ReplayResult replay_contamination(const DetectionSets& sets, const std::vector<T
         if (options.snapshot_every > 0 && (engine.samples() - 1) % options.snapshot_every == 0)
           result.snapshots.push_back({engine.samples() - 1, t, engine.contaminated()});
         if (options.on_sample) options.on_sample(engine);
+        if (replay_progress && engine.samples() % 256 == 0)
+          report_progress(replay_progress, static_cast<size_t>((t - first) * 1000), span_ms);
       },
       options.max_samples);
+  report_progress(options.progress, 1, 1);
   if (options.snapshot_every > 0 && (result.snapshots.empty() || result.snapshots.back().sample + 1 != engine.samples()))
     result.snapshots.push_back({engine.samples() - 1, engine.time(), engine.contaminated()});
   result.final_contaminated = engine.contaminated();

@@ -131,6 +131,9 @@ struct ReplayOptions {
   // Called after every sample, with the engine in its state after that sample.
   std::function<void(const ContaminationReplay&)> on_sample;
   size_t max_samples = 200'000'000;
+  // Told how far the replay has got (core/progress.h): the detection sets precomputed, then the
+  // mission time replayed. No effect on the replay.
+  ProgressSink progress;
 };
 
 struct ReplayResult {

@@ -359,14 +359,18 @@ const DetectionSet& DetectionSets::at_position(double x, double y) const {
   return at(c);
 }
 
-void DetectionSets::precompute(const std::vector<Cell>& cells, int threads) const {
+void DetectionSets::precompute(const std::vector<Cell>& cells, int threads, const ProgressSink& progress) const {
   for (const Cell& c : cells)
     if (!terrain_.height.inside(c)) compute(c);  // throws
   const int n = std::min<int>(resolve_threads(threads), static_cast<int>(std::max<size_t>(1, cells.size())));
   std::atomic<size_t> next{0};
+  ProgressCounter done(progress, cells.size());
   auto work = [&] {
-    for (size_t i; (i = next.fetch_add(64)) < cells.size();)
-      for (size_t j = i; j < std::min(cells.size(), i + 64); ++j) at(cells[j]);
+    for (size_t i; (i = next.fetch_add(64)) < cells.size();) {
+      const size_t end = std::min(cells.size(), i + 64);
+      for (size_t j = i; j < end; ++j) at(cells[j]);
+      done.advance(end - i);
+    }
   };
   std::vector<std::thread> pool;
   for (int i = 1; i < n; ++i) pool.emplace_back(work);

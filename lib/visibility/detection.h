@@ -47,6 +47,7 @@
 #include <vector>
 
 #include "core/mission.h"
+#include "core/progress.h"
 #include "core/raster.h"
 
 namespace gs::visibility {
@@ -168,7 +169,8 @@ class DetectionSets {
   // D(uav) without memoising it.
   DetectionSet compute(Cell uav) const;
   // Fills the cache for `cells` on `threads` threads (0 = hardware concurrency).
-  void precompute(const std::vector<Cell>& cells, int threads = 0) const;
+  // `progress` is told the cells done (from the worker threads).
+  void precompute(const std::vector<Cell>& cells, int threads = 0, const ProgressSink& progress = {}) const;
 
   const Terrain25D& terrain() const { return terrain_; }
   const SensorModel& sensor() const { return sensor_; }

@@ -35,11 +35,14 @@ int main(int argc, char** argv) {
         gs::PoseSet poses = gs::read_poses_file(opt.input);
         gs::LoadedMap map = gs::load_map(opt.map, opt.max_cells);
         gs::Mission mission = gs::resolve_mission(opt.mission, &map.spec);
+        gs::Progress progress = ctx.progress(opt.no_certify ? "assigning" : "assigning and certifying");
         gs::Plan plan = gs::assign::assign_plan(poses, map.terrain, mission, [&] {
           gs::assign::AssignOptions o;
           o.certify = !opt.no_certify;
+          o.progress = progress.sink();
           return o;
         }());
+        progress.finish();
         std::vector<gs::InputRef> inputs = gs::collect_inputs({opt.input}, &map, opt.mission);
         gs::Json doc = gs::make_document("plan", ctx.tool(), gs::mission_to_json(mission, keys), inputs);
         gs::append_body(doc, gs::plan_body(plan));

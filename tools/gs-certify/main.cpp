@@ -33,7 +33,8 @@ int main(int argc, char** argv) {
             ->check(gs::non_negative_number())
             ->capture_default_str();
         app.add_option("--threads", opt.certify.threads, "Worker threads (0: one per core)")
-            ->check(gs::non_negative_number());
+            ->check(gs::non_negative_number())
+            ->capture_default_str();
         gs::add_max_cells_option(app, opt.max_cells);
         gs::add_mission_options(app, opt.mission, keys);
       },
@@ -42,7 +43,10 @@ int main(int argc, char** argv) {
         gs::Mission mission = gs::resolve_mission(opt.mission, &map.spec);
         const gs::Plan plan = gs::read_plan_file(opt.input);
         gs::visibility::DetectionSets sets(map.terrain, mission);
+        gs::Progress progress = ctx.progress("certifying");
+        opt.certify.progress = progress.sink();
         const gs::certify::CertificateReport report = gs::certify::certify_plan(sets, plan, opt.certify);
+        progress.finish();
         std::vector<gs::InputRef> inputs = gs::collect_inputs({opt.input}, &map, opt.mission);
         gs::Json params = gs::mission_to_json(mission, keys);
         params["tolerance"] = opt.certify.tolerance;

@@ -27,7 +27,9 @@ int main(int argc, char** argv) {
         gs::add_output_option(app, opt.output, "UAV poses per step (gs-poses/1)");
         app.add_option("--coverage", opt.coverage,
                        "Also write a GeoTIFF counting how many poses see each cell over the mission");
-        app.add_option("--threads", opt.threads, "Worker threads (0: one per core)")->check(gs::non_negative_number());
+        app.add_option("--threads", opt.threads, "Worker threads (0: one per core)")
+            ->check(gs::non_negative_number())
+            ->capture_default_str();
         gs::add_max_cells_option(app, opt.max_cells);
         gs::add_mission_options(app, opt.mission, keys);
       },
@@ -37,7 +39,10 @@ int main(int argc, char** argv) {
         gs::Mission mission = gs::resolve_mission(opt.mission, &map.spec);
         gs::cover::CoverOptions options;
         options.threads = opt.threads;
+        gs::Progress progress = ctx.progress("covering the lines");
+        options.progress = progress.sink();
         gs::PoseSet poses = gs::cover::cover_sweep(map.terrain, sweep, mission, options);
+        progress.finish();
         std::vector<gs::InputRef> inputs = gs::collect_inputs({opt.input}, &map, opt.mission);
         gs::Json doc = gs::make_document("poses", ctx.tool(), gs::mission_to_json(mission, keys), inputs);
         gs::append_body(doc, gs::poses_body(poses));

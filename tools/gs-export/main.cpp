@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
         app.add_option("--prefix", opt.prefix, "File name prefix (default: the map's name)");
         app.add_option("--origin", opt.origin,
                        "LAT,LON: WGS 84 position of world (0, 0) for a map without a CRS (overrides map.json's "
-                       "geographic_origin)");
+                       "geographic_origin); default: map.json's geographic_origin");
         app.add_option("--firmware", opt.firmware, "Autopilot of the .plan files")
             ->check(CLI::IsMember({"px4", "ardupilot"}))
             ->capture_default_str();

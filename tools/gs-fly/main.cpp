@@ -46,7 +46,10 @@ int main(int argc, char** argv) {
         gs::Plan plan = gs::read_plan_file(opt.input);
         gs::LoadedMap map = gs::load_map(opt.map, opt.max_cells);
         gs::Mission mission = gs::resolve_mission(opt.mission, &map.spec);
+        gs::Progress progress = ctx.progress("flying");
+        opt.fly.progress = progress.sink();
         gs::fly::FlightResult flight = gs::fly::fly_plan(plan, map.terrain, mission, opt.fly);
+        progress.finish();
         std::vector<gs::InputRef> inputs = gs::collect_inputs({opt.input}, &map, opt.mission);
         gs::Json params = gs::mission_to_json(mission, keys);
         params["physics_rate"] = opt.fly.physics_rate;

@@ -34,7 +34,8 @@ int main(int argc, char** argv) {
         app.add_option("--plan", opt.inputs.plan, "Team plan (gs-plan/1) → trajectories.png, contamination.png");
         app.add_option("--flight-log", opt.flight, "Flight log CSV of gs-fly → trajectories.png, contamination.png");
         app.add_option("--contamination-frames", opt.contamination_frames, "Snapshots in contamination.png")
-            ->check(CLI::Range(1, 36));
+            ->check(CLI::Range(1, 36))
+            ->capture_default_str();
         app.add_flag("--animation", opt.animation, "Also write flight.gif (needs --plan or --flight-log)");
         app.add_option("-o,--output", opt.output, "Folder for the pictures (created if missing)")->required();
         gs::add_max_cells_option(app, opt.max_cells);
@@ -63,7 +64,12 @@ int main(int argc, char** argv) {
         scene.flight = flight ? &*flight : nullptr;
         gs::render::RenderOptions options;
         options.contamination_frames = opt.contamination_frames;
-        gs::render::write_pictures(scene, options, opt.animation, opt.output,
-                                   [&](const std::string& line) { ctx.log(line); });
+        gs::Progress progress = ctx.progress(opt.animation ? "drawing pictures and the animation" : "drawing pictures");
+        options.progress = progress.sink();
+        // The pictures' "wrote ..." lines come after the drawing, so the bar is gone by then.
+        gs::render::write_pictures(scene, options, opt.animation, opt.output, [&](const std::string& line) {
+          progress.finish();
+          ctx.log(line);
+        });
       });
 }

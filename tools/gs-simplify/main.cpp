@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
         app.add_option("polygon", opt.input, "Polygon file (gs-polygon/1)")->required();
         gs::add_output_option(app, opt.output, "Simplified, bridged polygon (gs-simple/1)");
         gs::add_max_vertices_option(app, opt.max_vertices, "polygons");
-        gs::add_mission_options(app, opt.mission, keys);
+        gs::add_mission_options(app, opt.mission, keys, false);
       },
       [&](gs::ToolContext& ctx) {
         gs::Json doc = gs::read_document(opt.input, "polygon");

@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
         app.add_option("--exact-max-edges", opt.exact_max_edges, "Largest polygon the exact method accepts")
             ->capture_default_str();
         gs::add_max_vertices_option(app, opt.max_vertices, "bridged polygons");
-        gs::add_mission_options(app, opt.mission, keys);
+        gs::add_mission_options(app, opt.mission, keys, false);
       },
       [&](gs::ToolContext& ctx) {
         if ((opt.method == "given") != !opt.order_file.empty())
@@ -73,7 +73,10 @@ int main(int argc, char** argv) {
           files.push_back(opt.order_file);
         }
         std::vector<gs::InputRef> inputs = gs::collect_inputs(files, nullptr, opt.mission);
+        gs::Progress progress = ctx.progress("searching the order of splits");
+        options.progress = progress.sink();
         gs::SweepPlan plan = gs::sweep::plan_sweep(simple.bridged, options);
+        progress.finish();
         gs::Json params = gs::mission_to_json(mission, keys);
         params["method"] = opt.method;
         params["delta"] = options.delta;

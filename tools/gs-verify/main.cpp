@@ -50,7 +50,9 @@ int main(int argc, char** argv) {
         app.add_option("input", opt.input, "Flight log (CSV from gs-fly) or team plan (gs-plan/1)")->required();
         app.add_option("--map", opt.map, "Map description (gs-map/1)")->required();
         gs::add_output_option(app, opt.output, "Verification report (gs-verify/1)");
-        app.add_option("--threads", opt.threads, "Worker threads (0: one per core)")->check(gs::non_negative_number());
+        app.add_option("--threads", opt.threads, "Worker threads (0: one per core)")
+            ->check(gs::non_negative_number())
+            ->capture_default_str();
         gs::add_max_cells_option(app, opt.max_cells);
         gs::add_mission_options(app, opt.mission, keys);
       },
@@ -59,10 +61,13 @@ int main(int argc, char** argv) {
         gs::Mission mission = gs::resolve_mission(opt.mission, &map.spec);
         gs::verify::VerifyOptions options;
         options.threads = opt.threads;
+        gs::Progress progress = ctx.progress("replaying contamination");
+        options.progress = progress.sink();
         gs::verify::VerifyReport report =
             is_plan_file(opt.input)
                 ? gs::verify::verify_plan(map.terrain, mission, gs::read_plan_file(opt.input), options)
                 : gs::verify::verify_flight_log(map.terrain, mission, gs::read_flight_log(opt.input), options);
+        progress.finish();
         std::vector<gs::InputRef> inputs = gs::collect_inputs({opt.input}, &map, opt.mission);
         gs::Json doc = gs::make_document("verify", ctx.tool(), gs::mission_to_json(mission, keys), inputs);
         gs::append_body(doc, gs::verify::verify_body(report));
