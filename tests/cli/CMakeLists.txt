@@ -112,3 +112,10 @@ foreach(map corridor corridor-grooves town freiburg)
                        FIXTURES_REQUIRED pipeline_${map} LABELS "pipeline;export")
 endforeach()
 set_tests_properties(export_freiburg PROPERTIES LABELS "pipeline;export;full-size")
+
+# --version (commit and library versions), --help (defaults and units), progress on a terminal
+# (through a pseudo-terminal), in plain lines and not with --quiet, outputs the same either way.
+add_test(NAME cli_progress_help_version
+         COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/progress_help_version_test.py ${GS_BIN}
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/progress)
+set_tests_properties(cli_progress_help_version PROPERTIES LABELS cli TIMEOUT 600)
