@@ -69,8 +69,8 @@ Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission&
   // Pass 1: who takes which pose. The matrix uses where each UAV last held a pose (or launched):
   // that is where its flight to the new pose starts in the cost model, whenever it is flown.
   std::vector<std::vector<int>> chosen(steps, std::vector<int>(n, -1));
-  // Pass 1 is a small part of the time when pass 2 certifies (on Freiburg), all of it when not.
-  const double pass1_share = options.certify ? 0.15 : 0.5;
+  // Pass 1 takes about 2 % of the time when pass 2 certifies (Freiburg), half of it when not.
+  const double pass1_share = options.certify ? 0.03 : 0.5;
   const ProgressSink pass1_progress = progress_part(options.progress, 0, pass1_share);
   const ProgressSink pass2_progress = progress_part(options.progress, pass1_share, 1);
   for (size_t t = 0; t < steps; ++t) {

@@ -95,7 +95,8 @@ void Progress::update(size_t done, size_t total) {
     return;
   }
   const int decile = percent / 10;
-  if (decile <= last_decile_ || elapsed < 1.0) return;
+  // Nothing at 0 %: a line says how far a stage has got, and the first one is at 10 %.
+  if (decile <= last_decile_ || decile == 0 || elapsed < 1.0) return;
   last_decile_ = decile;
   std::string line = label_ + ": " + std::to_string(decile * 10) + "%";
   if (complete)

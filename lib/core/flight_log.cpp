@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <istream>
 #include <map>
@@ -75,15 +76,18 @@ std::string flight_log_csv(const std::vector<FlightSample>& samples) {
   return out;
 }
 
-std::vector<FlightSample> parse_flight_log(std::istream& in, const std::string& name) {
+std::vector<FlightSample> parse_flight_log(std::istream& in, const std::string& name, const ProgressSink& progress,
+                                           size_t size) {
   std::string line;
   if (!std::getline(in, line)) throw Error(name, "empty file (expected the header " + std::string(kFlightLogHeader) + ")");
   if (!line.empty() && line.back() == '\r') line.pop_back();
   if (line != kFlightLogHeader) throw Error(name, "line 1: " + header_problem(line));
   std::vector<FlightSample> samples;
-  size_t number = 1, blank = 0;
+  size_t number = 1, blank = 0, bytes = line.size() + 1;
   while (std::getline(in, line)) {
     ++number;
+    bytes += line.size() + 1;
+    if (progress && number % 65536 == 0) report_progress(progress, bytes, size);
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) {
       if (blank == 0) blank = number;
@@ -119,9 +123,11 @@ std::vector<FlightSample> parse_flight_log(std::istream& in, const std::string& 
   return samples;
 }
 
-std::vector<FlightSample> read_flight_log(const std::string& path) {
+std::vector<FlightSample> read_flight_log(const std::string& path, const ProgressSink& progress) {
   std::ifstream in = open_input_file(path);
-  return parse_flight_log(in, path);
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  return parse_flight_log(in, path, progress, ec ? 0 : static_cast<size_t>(size));
 }
 
 std::vector<std::vector<FlightSample>> trajectories(const std::vector<FlightSample>& samples) {

@@ -328,7 +328,7 @@ PoseSet cover_sweep(const visibility::DetectionSets& sets, const SweepPlan& swee
   // quick, covering the lines and what they passed over take most of it, the cells no pose sees
   // (one pass over E against every line cell) the rest.
   const bool swept_pass = options.swept_line > 0;
-  const double w_lines = 0.02, w_cover = swept_pass ? 0.45 : 0.9, w_swept = swept_pass ? 0.45 : 0;
+  const double w_lines = 0.02, w_cover = swept_pass ? 0.33 : 0.9, w_swept = swept_pass ? 0.57 : 0;
   const double w_unseen = options.unseen_cells ? 0.08 : 0;
   const double w_total = w_lines + w_cover + w_swept + w_unseen;
   const ProgressSink lines_progress = progress_part(options.progress, 0, w_lines / w_total);

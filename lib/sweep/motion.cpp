@@ -90,7 +90,8 @@ double snap_to_corner(double t) {
 }  // namespace
 
 std::vector<SweepStep> sweep_motion(const CostModel& costs, const std::vector<BridgeGuard>& bridges, int root,
-                                    const std::vector<SplitEvent>& events, double delta) {
+                                    const std::vector<SplitEvent>& events, double delta,
+                                    const ProgressSink& progress) {
   const Geodesic& geo = costs.geodesic();
   std::vector<SweepStep> steps;
   // Waiting lines, one per gap that has a line, keyed by the gap's first edge.
@@ -126,6 +127,7 @@ std::vector<SweepStep> sweep_motion(const CostModel& costs, const std::vector<Br
     return l;
   };
   for (size_t ei = 0; ei < events.size(); ++ei) {
+    report_progress(progress, ei, events.size());
     const SplitEvent& e = events[ei];
     const int a = e.left, b = e.right, o = e.edge;
     const std::string where = "split " + std::to_string(ei) + " (edge " + std::to_string(o) + ")";

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/formats.h"
+#include "core/progress.h"
 #include "sweep/costs.h"
 #include "sweep/evaluate.h"
 
@@ -16,7 +17,9 @@ double polyline_length(const Polyline& l);
 // Other lines wait. Consecutive configurations of the moving line are within `delta`.
 // Every step of an event also holds, as guard lines, the bridges with exactly one side reached
 // before or after the event (the rule of the adapted cost, evaluate.h).
+// `progress` is told the split events done.
 std::vector<SweepStep> sweep_motion(const CostModel& costs, const std::vector<BridgeGuard>& bridges, int root,
-                                    const std::vector<SplitEvent>& events, double delta);
+                                    const std::vector<SplitEvent>& events, double delta,
+                                    const ProgressSink& progress = {});
 
 }  // namespace gs::sweep

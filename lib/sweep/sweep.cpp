@@ -44,17 +44,20 @@ SweepPlan plan_sweep(const BridgedPolygon& polygon, const SweepOptions& options)
   CostModel costs(geo, options.sensor_range);
   auto bridges = find_bridges(geo, polygon.artificial, options.sensor_range);
 
+  // On Freiburg the choice sets take three quarters of the time, the lines' motion the rest.
+  const double search_share = options.motion ? 0.75 : 1.0;
+  const ProgressSink search_progress = progress_part(options.progress, 0, search_share);
   SweepPlan plan;
   plan.method = options.method;
   if (options.method == "exact") {
     if (polygon.size() > options.exact_max_edges)
       throw Error("exact method handles at most " + std::to_string(options.exact_max_edges) +
                   " edges, polygon has " + std::to_string(polygon.size()) + "; use --method choice-set");
-    OrderResult r = solve_exact(costs, options.exact_max_edges, options.progress);
+    OrderResult r = solve_exact(costs, options.exact_max_edges, search_progress);
     plan.root = r.root;
     plan.order = r.order;
   } else if (options.method == "choice-set") {
-    ChoiceSetResult r = solve_choice_sets(costs, options.progress);
+    ChoiceSetResult r = solve_choice_sets(costs, search_progress);
     plan.root = r.best.root;
     plan.order = r.best.order;
     plan.profile_stats = r.stats;
@@ -72,11 +75,13 @@ SweepPlan plan_sweep(const BridgedPolygon& polygon, const SweepOptions& options)
   plan.team_estimate_2d = team_size(ev.cost_2d);
   plan.team_estimate_adapted = team_size(ev.cost_adapted);
   if (options.motion) {
-    plan.steps = sweep_motion(costs, bridges, plan.root, ev.events, options.delta);
+    plan.steps = sweep_motion(costs, bridges, plan.root, ev.events, options.delta,
+                              progress_part(options.progress, search_share, 1));
     for (auto& step : plan.steps)
       for (auto& line : step.lines)
         for (auto& p : line.points) p = Point2(p.x() + origin.x(), p.y() + origin.y());
   }
+  report_progress(options.progress, 1, 1);
   return plan;
 }
 

@@ -48,7 +48,8 @@ int main(int argc, char** argv) {
         const gs::StageOutputs in = gs::read_stage_outputs(opt.inputs);
         std::optional<std::vector<gs::FlightSample>> flight;
         if (!opt.flight.empty()) {
-          flight = gs::read_flight_log(opt.flight);
+          gs::Progress reading = ctx.progress("reading the flight log");
+          flight = gs::read_flight_log(opt.flight, reading.sink());
           if (flight->empty()) throw gs::Error(opt.flight, "the flight log has no samples");
         }
 

@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
           files.push_back(opt.order_file);
         }
         std::vector<gs::InputRef> inputs = gs::collect_inputs(files, nullptr, opt.mission);
-        gs::Progress progress = ctx.progress("searching the order of splits");
+        gs::Progress progress = ctx.progress("planning the sweep");
         options.progress = progress.sink();
         gs::SweepPlan plan = gs::sweep::plan_sweep(simple.bridged, options);
         progress.finish();

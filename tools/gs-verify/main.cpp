@@ -61,12 +61,17 @@ int main(int argc, char** argv) {
         gs::Mission mission = gs::resolve_mission(opt.mission, &map.spec);
         gs::verify::VerifyOptions options;
         options.threads = opt.threads;
+        const bool plan_input = is_plan_file(opt.input);
+        std::vector<gs::FlightSample> log;
+        if (!plan_input) {
+          gs::Progress reading = ctx.progress("reading the flight log");
+          log = gs::read_flight_log(opt.input, reading.sink());
+        }
         gs::Progress progress = ctx.progress("replaying contamination");
         options.progress = progress.sink();
         gs::verify::VerifyReport report =
-            is_plan_file(opt.input)
-                ? gs::verify::verify_plan(map.terrain, mission, gs::read_plan_file(opt.input), options)
-                : gs::verify::verify_flight_log(map.terrain, mission, gs::read_flight_log(opt.input), options);
+            plan_input ? gs::verify::verify_plan(map.terrain, mission, gs::read_plan_file(opt.input), options)
+                       : gs::verify::verify_flight_log(map.terrain, mission, log, options);
         progress.finish();
         std::vector<gs::InputRef> inputs = gs::collect_inputs({opt.input}, &map, opt.mission);
         gs::Json doc = gs::make_document("verify", ctx.tool(), gs::mission_to_json(mission, keys), inputs);
