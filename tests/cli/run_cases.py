@@ -41,12 +41,19 @@ A case may hold, besides "name", "tool", "args", "exit" and "stderr" (exact, or 
 Every failing case must print exactly one stderr line, and no temporary file (*.tmp.*) may be
 left in {tmp}."""
 import json
+import os
 import pathlib
 import struct
 import subprocess
 import sys
 import tempfile
 import zlib
+
+
+# The cases check the one error line. A stage that runs past a second before it fails would add
+# progress lines to it (in a slow build, under the sanitizers), so progress is off here; what it
+# shows is checked by progress_help_version_test.py.
+TOOL_ENV = dict(os.environ, GS_PROGRESS="none")
 
 
 def substitute(text: str, subs: dict) -> str:
@@ -218,7 +225,7 @@ def run_case(case: dict, bin_dir: pathlib.Path, repo: pathlib.Path, data: pathli
     for step in case.get("before", []):
         proc = subprocess.run([str(bin_dir / step["tool"])] + [substitute(a, subs) for a in step["args"]],
                               cwd=tmp, capture_output=True, text=True, errors="replace",
-                              timeout=case.get("timeout", 120))
+                              timeout=case.get("timeout", 120), env=TOOL_ENV)
         if proc.returncode != 0:
             return [f"before: {step['tool']} exited {proc.returncode}: {proc.stderr.strip()}"]
     for name in sorted(later):
@@ -227,7 +234,7 @@ def run_case(case: dict, bin_dir: pathlib.Path, repo: pathlib.Path, data: pathli
     args = [substitute(a, subs) for a in case["args"]]
     try:
         proc = subprocess.run([str(bin_dir / case["tool"])] + args, cwd=tmp, capture_output=True,
-                              text=True, errors="replace", timeout=case.get("timeout", 120))
+                              text=True, errors="replace", timeout=case.get("timeout", 120), env=TOOL_ENV)
     except subprocess.TimeoutExpired:
         return [f"did not finish within {case.get('timeout', 120)} s"]
     stderr = proc.stderr.strip().replace(tmp + "/", "").replace(tmp, ".")
