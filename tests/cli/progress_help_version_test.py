@@ -65,8 +65,11 @@ def run_on_terminal(cmd: list, cwd: pathlib.Path, progress: str | None = None) -
 
 
 def run_piped(cmd: list, cwd: pathlib.Path, progress: str | None = None) -> subprocess.CompletedProcess:
-    return subprocess.run(cmd, cwd=cwd, stdin=subprocess.DEVNULL, capture_output=True, text=True, timeout=600,
+    # Bytes, decoded here: text mode would turn a bar's "\r" into "\n".
+    proc = subprocess.run(cmd, cwd=cwd, stdin=subprocess.DEVNULL, capture_output=True, timeout=600,
                           env=environment(progress))
+    return subprocess.CompletedProcess(proc.args, proc.returncode, proc.stdout.decode("utf-8", "replace"),
+                                       proc.stderr.decode("utf-8", "replace"))
 
 
 def check_version(bin_dir: pathlib.Path) -> None:
@@ -103,9 +106,10 @@ def check_help(bin_dir: pathlib.Path) -> None:
             names, _, rest = line.partition(" ")
             flag = names.split(",")[-1]
             # A numeric option needs its default (CLI11's "TYPE=value", or the description says).
-            typed = re.match(r"\s*((?:FLOAT|INT|UINT)\S*)", rest)
-            if typed and "REQUIRED" not in rest:
-                check("=" in typed.group(1) or "default:" in rest, f"{tool} --help: {flag} shows no default: {line!r}")
+            # CLI11 pads between the type and the description with two spaces or more.
+            kind = re.split(r"\s{2,}", rest.strip(), maxsplit=1)[0]
+            if re.match(r"(FLOAT|INT|UINT)", kind) and "REQUIRED" not in kind:
+                check("=" in kind or "default:" in rest, f"{tool} --help: {flag} shows no default: {line!r}")
             if flag in MISSION_FLAGS:
                 unit = re.search(r"\[([^\]]+)\]", rest)
                 check(unit is not None and unit.group(1) in UNITS, f"{tool} --help: {flag} has no unit: {line!r}")
