@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <istream>
 #include <map>
@@ -104,15 +105,17 @@ std::vector<InputRef> parse_provenance(const std::string& line, const std::strin
   return out;
 }
 
-std::vector<FlightSample> parse_flight_log(std::istream& in, const std::string& name, std::vector<InputRef>* inputs) {
+std::vector<FlightSample> parse_flight_log(std::istream& in, const std::string& name, std::vector<InputRef>* inputs,
+                                           const ProgressSink& progress, size_t size) {
   std::string line;
   if (!std::getline(in, line)) throw Error(name, "empty file (expected the header " + std::string(kFlightLogHeader) + ")");
   if (!line.empty() && line.back() == '\r') line.pop_back();
-  size_t number = 1, blank = 0;
+  size_t number = 1, blank = 0, bytes = line.size() + 1;
   if (!line.empty() && line[0] == '#') {
     std::vector<InputRef> recorded = parse_provenance(line, name);
     if (inputs) *inputs = std::move(recorded);
     if (!std::getline(in, line)) throw Error(name, "no header after the provenance line");
+    bytes += line.size() + 1;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     number = 2;
   }
@@ -120,6 +123,8 @@ std::vector<FlightSample> parse_flight_log(std::istream& in, const std::string& 
   std::vector<FlightSample> samples;
   while (std::getline(in, line)) {
     ++number;
+    bytes += line.size() + 1;
+    if (progress && number % 65536 == 0) report_progress(progress, bytes, size);
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) {
       if (blank == 0) blank = number;
@@ -155,9 +160,12 @@ std::vector<FlightSample> parse_flight_log(std::istream& in, const std::string& 
   return samples;
 }
 
-std::vector<FlightSample> read_flight_log(const std::string& path, std::vector<InputRef>* inputs) {
+std::vector<FlightSample> read_flight_log(const std::string& path, std::vector<InputRef>* inputs,
+                                          const ProgressSink& progress) {
   std::ifstream in = open_input_file(path);
-  return parse_flight_log(in, path, inputs);
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  return parse_flight_log(in, path, inputs, progress, ec ? 0 : static_cast<size_t>(size));
 }
 
 std::vector<FlightSample> thin_flight_log(const std::vector<FlightSample>& samples, double tolerance, size_t max_gap) {

@@ -12,6 +12,7 @@
 
 #include "core/document.h"
 #include "core/formats.h"
+#include "core/progress.h"
 
 namespace gs {
 
@@ -22,10 +23,13 @@ inline constexpr const char* kFlightLogProvenance = "# gs-flight-log/1 inputs: "
 // With `inputs`, the provenance line first.
 std::string flight_log_csv(const std::vector<FlightSample>& samples, const std::vector<InputRef>& inputs = {});
 // Throws gs::Error("<name>: line N: ...") on a bad header or row. `inputs` receives what the
-// provenance line records (nothing without one).
+// provenance line records (nothing without one). `progress` is told the bytes read of `size` (a
+// long flight's log is large: reading it can take longer than replaying it).
 std::vector<FlightSample> parse_flight_log(std::istream& in, const std::string& name,
-                                           std::vector<InputRef>* inputs = nullptr);
-std::vector<FlightSample> read_flight_log(const std::string& path, std::vector<InputRef>* inputs = nullptr);
+                                           std::vector<InputRef>* inputs = nullptr,
+                                           const ProgressSink& progress = {}, size_t size = 0);
+std::vector<FlightSample> read_flight_log(const std::string& path, std::vector<InputRef>* inputs = nullptr,
+                                          const ProgressSink& progress = {});
 
 // The samples a log needs to give back every UAV's position within `tolerance` metres at every
 // sample time, by the linear interpolation gs-verify and gs-render apply between a UAV's samples:

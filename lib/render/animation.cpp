@@ -58,6 +58,7 @@ std::string render_animation(const Scene& scene, const RenderOptions& options, c
   replay_at_times(sets, tracks, times, [&](double time, const visibility::ContaminationReplay& replay) {
     last = quantizer.apply(draw_flight_frame(f, replay, time, options));
     encoder.add_frame(last, delay);
+    report_progress(options.progress, static_cast<size_t>(encoder.frames()), times.size());
   });
   if (!last.empty()) encoder.add_frame(last, 200);  // hold the end for two seconds
   if (frames_out) *frames_out = encoder.frames();

@@ -12,6 +12,7 @@
 
 #include "core/formats.h"
 #include "core/mission.h"
+#include "core/progress.h"
 #include "core/raster.h"
 #include "render/canvas.h"
 
@@ -57,6 +58,9 @@ struct RenderOptions {
   double video_max_seconds = 100;  // the pace is the slowest round one that keeps the video this short
   // An SVG beside each picture that is mostly lines and symbols (map, sweep, poses, trajectories).
   bool svg = true;
+  // write_pictures tells it how far it has got: each still picture, then each animation frame
+  // (core/progress.h). No effect on the pictures.
+  ProgressSink progress;
 };
 
 // How the video plays the mission.

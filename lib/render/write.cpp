@@ -26,6 +26,9 @@ std::vector<std::string> write_pictures(const Scene& scene, const RenderOptions&
   };
   std::vector<Still> stills;
   // Pictures of lines and symbols also get an SVG, recorded while they are drawn (render/svg.h).
+  // The stills take about as long as the animation's frames on Freiburg (both replay the flight).
+  const size_t still_count = 1 + (scene.sweep ? 1 : 0) + (scene.poses ? 1 : 0) + (motion ? 3 : 0);
+  const ProgressSink stills_progress = progress_part(options.progress, 0, animation ? 0.5 : 1);
   auto add = [&](std::string name, bool vector, const std::function<Picture()>& draw) {
     Still s{std::move(name), {}, {}};
     if (vector && options.svg) {
@@ -36,6 +39,7 @@ std::vector<std::string> write_pictures(const Scene& scene, const RenderOptions&
       s.picture = draw();
     }
     stills.push_back(std::move(s));
+    report_progress(stills_progress, stills.size(), still_count);
   };
   add("map.png", true, [&] { return render_map(scene, options); });
   if (scene.sweep) add("sweep.png", true, [&] { return render_sweep(scene, options); });
@@ -48,7 +52,9 @@ std::vector<std::string> write_pictures(const Scene& scene, const RenderOptions&
     add("contamination.png", false, [&] { return render_contamination(scene, options, *sets); });
   }
   int frames = 0;
-  const std::string gif = animation ? render_animation(scene, options, *sets, &frames) : std::string();
+  RenderOptions animation_options = options;
+  animation_options.progress = progress_part(options.progress, 0.5, 1);
+  const std::string gif = animation ? render_animation(scene, animation_options, *sets, &frames) : std::string();
 
   std::error_code ec;
   std::filesystem::create_directories(folder, ec);

@@ -36,11 +36,14 @@ int main(int argc, char** argv) {
         gs::LoadedMap map = gs::load_map(opt.map, opt.max_cells);
         gs::check_document_map(opt.input, "poses", map);
         gs::Mission mission = gs::resolve_mission(opt.mission, map, keys);
+        gs::Progress progress = ctx.progress(opt.no_certify ? "assigning" : "assigning and certifying");
         gs::Plan plan = gs::assign::assign_plan(poses, map.terrain, mission, [&] {
           gs::assign::AssignOptions o;
           o.certify = !opt.no_certify;
+          o.progress = progress.sink();
           return o;
         }());
+        progress.finish();
         std::vector<gs::InputRef> inputs = gs::collect_inputs({opt.input}, &map, opt.mission);
         gs::Json doc = gs::make_document("plan", ctx.tool(), gs::mission_to_json(mission, keys), inputs);
         gs::append_body(doc, gs::plan_body(plan));

@@ -39,7 +39,8 @@ int main(int argc, char** argv) {
         app.add_option("--flight-log", opt.flight, "Flight log CSV of gs-fly → trajectories.png, contamination.png");
         app.add_option("--flight", opt.summary, "Flight statistics (gs-flight/1, flight.json): Table I in the report");
         app.add_option("--contamination-frames", opt.contamination_frames, "Snapshots in contamination.png")
-            ->check(CLI::Range(1, 36));
+            ->check(CLI::Range(1, 36))
+            ->capture_default_str();
         app.add_flag("--animation", opt.animation, "Also write flight.gif (needs --plan or --flight-log)");
         app.add_flag("--video", opt.video,
                      "Also write flight.mp4, the animation as H.264 video through ffmpeg (needs --plan or --flight-log)");
@@ -69,7 +70,8 @@ int main(int argc, char** argv) {
         std::optional<std::vector<gs::FlightSample>> flight;
         if (!opt.flight.empty()) {
           std::vector<gs::InputRef> flown_from;
-          flight = gs::read_flight_log(opt.flight, &flown_from);
+          gs::Progress reading = ctx.progress("reading the flight log");
+          flight = gs::read_flight_log(opt.flight, &flown_from, reading.sink());
           gs::check_made_from_map(opt.flight, flown_from, map.inputs);
           if (!opt.inputs.plan.empty()) gs::check_made_from_map(opt.flight, flown_from, {gs::input_ref(opt.inputs.plan)}, "plan");
           if (flight->empty()) throw gs::Error(opt.flight, "the flight log has no samples");
@@ -105,9 +107,16 @@ int main(int argc, char** argv) {
           page = gs::render::report_html(doc, "Mission report: " + scene.caption());
         }
         options.video = opt.video;
-        if (!opt.output.empty())
-          gs::render::write_pictures(scene, options, opt.animation, opt.output,
-                                     [&](const std::string& line) { ctx.log(line); });
+        if (!opt.output.empty()) {
+          gs::Progress progress =
+              ctx.progress(opt.animation ? "drawing pictures and the animation" : "drawing pictures");
+          options.progress = progress.sink();
+          // The pictures' "wrote ..." lines come after the drawing, so the bar is gone by then.
+          gs::render::write_pictures(scene, options, opt.animation, opt.output, [&](const std::string& line) {
+            progress.finish();
+            ctx.log(line);
+          });
+        }
         if (!opt.html.empty()) {
           gs::write_file_atomically(opt.html, page);
           ctx.log("wrote " + opt.html + " (" + std::to_string(frames) + " frames, " +

@@ -1,6 +1,7 @@
 // gs-verify: flight log or plan + elevation → independent proof of the guarantee by replaying
 // contamination on the grid of E. Exit 1 (after writing verify.json) when the guarantee fails.
 #include <fstream>
+#include <optional>
 
 #include "core/cli.h"
 #include "core/error.h"
@@ -50,7 +51,9 @@ int main(int argc, char** argv) {
         app.add_option("input", opt.input, "Flight log (CSV from gs-fly) or team plan (gs-plan/1)")->required();
         app.add_option("--map", opt.map, "Map description (gs-map/2)")->required();
         gs::add_output_option(app, opt.output, "Verification report (gs-verify/1)");
-        app.add_option("--threads", opt.threads, "Worker threads (0: one per core)")->check(gs::non_negative_number());
+        app.add_option("--threads", opt.threads, "Worker threads (0: one per core)")
+            ->check(gs::non_negative_number())
+            ->capture_default_str();
         gs::add_max_cells_option(app, opt.max_cells);
         gs::add_mission_options(app, opt.mission, keys);
       },
@@ -59,17 +62,23 @@ int main(int argc, char** argv) {
         gs::Mission mission = gs::resolve_mission(opt.mission, map, gs::stage_parameter_keys("verify"));
         gs::verify::VerifyOptions options;
         options.threads = opt.threads;
-        gs::verify::VerifyReport report;
-        if (is_plan_file(opt.input)) {
-          const gs::Plan plan = gs::read_plan_file(opt.input);
+        const bool plan_input = is_plan_file(opt.input);
+        std::vector<gs::FlightSample> log;
+        std::optional<gs::Plan> plan;
+        if (plan_input) {
+          plan = gs::read_plan_file(opt.input);
           gs::check_document_map(opt.input, "plan", map);
-          report = gs::verify::verify_plan(map.terrain, mission, plan, options);
         } else {
           std::vector<gs::InputRef> flown_from;
-          const auto samples = gs::read_flight_log(opt.input, &flown_from);
+          gs::Progress reading = ctx.progress("reading the flight log");
+          log = gs::read_flight_log(opt.input, &flown_from, reading.sink());
           gs::check_made_from_map(opt.input, flown_from, map.inputs);
-          report = gs::verify::verify_flight_log(map.terrain, mission, samples, options);
         }
+        gs::Progress progress = ctx.progress("replaying contamination");
+        options.progress = progress.sink();
+        gs::verify::VerifyReport report = plan_input ? gs::verify::verify_plan(map.terrain, mission, *plan, options)
+                                                     : gs::verify::verify_flight_log(map.terrain, mission, log, options);
+        progress.finish();
         std::vector<gs::InputRef> inputs = gs::collect_inputs({opt.input}, &map, opt.mission);
         gs::Json doc = gs::make_document("verify", ctx.tool(), gs::mission_to_json(mission, keys), inputs);
         gs::append_body(doc, gs::verify::verify_body(report));
