@@ -23,7 +23,7 @@ TOOLS = ["gs-polygonize", "gs-simplify", "gs-sweep", "gs-cover", "gs-assign", "g
 MISSION_FLAGS = ["--flight-height", "--sensor-range", "--target-height", "--alpha", "--epsilon",
                  "--min-hole-area", "--line-step", "--cover-margin", "--cover-band", "--max-speed",
                  "--max-acceleration", "--clearance"]
-UNITS = ["m", "m/s", "m/s^2", "cells", "cells^2"]
+UNITS = ["m", "m^2", "m/s", "m/s^2"]  # every mission length in metres (gs-mission/2)
 
 problems = []
 
