@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "render/report.h"
+#include "render/svg.h"
 
 // Generated at build time from lib/render/report/report.{html,css,js}.
 namespace gs::render::assets {
@@ -19,20 +20,6 @@ namespace gs::render {
 namespace {
 
 std::string_view asset(const char* bytes, std::size_t size) { return {bytes, size}; }
-
-std::string escape_html(std::string_view s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 // JSON inside <script>: a "<" could end the element ("</script>") or open a comment, and can only
 // occur inside a JSON string, where \u003c means the same character.
@@ -101,7 +88,7 @@ std::string base64(std::string_view bytes) {
 }
 
 std::string report_html(const Json& document, const std::string& title) {
-  const std::string data = script_safe_json(document), heading = escape_html(title);
+  const std::string data = script_safe_json(document), heading = svg::escape_markup(title);
   return fill(asset(assets::report_html, assets::report_html_size),
               {{"@TITLE@", heading},
                {"@STYLE@", asset(assets::report_css, assets::report_css_size)},

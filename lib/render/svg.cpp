@@ -66,18 +66,6 @@ void points(std::string& out, const std::vector<cv::Point2d>& pts) {
   out += '"';
 }
 
-std::string escaped(const std::string& text) {
-  std::string out;
-  for (char ch : text) switch (ch) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += ch;
-    }
-  return out;
-}
-
 // Douglas–Peucker: the points of `pts` that keep the line within `tolerance` pixels of every
 // dropped one. A flight log has a sample every 0.1 s, far below a pixel: without this Freiburg's
 // trajectories alone would take 100 MB.
@@ -184,7 +172,7 @@ void Recording::text(cv::Point2d origin, const std::string& text, double size, C
   const Colour* stroke = thickness > 1 ? &colour : nullptr;
   paint(body_, &colour, stroke, thickness - 1);
   if (stroke) body_ += " stroke-linejoin=\"round\"";
-  body_ += ">" + escaped(text) + "</text>\n";
+  body_ += ">" + escape_markup(text) + "</text>\n";
 }
 
 std::string Recording::document(const cv::Mat& image) const {
@@ -231,6 +219,18 @@ std::string base64(const std::vector<unsigned char>& bytes) {
     out += two ? table[(v >> 6) & 63] : '=';
     out += '=';
   }
+  return out;
+}
+
+std::string escape_markup(std::string_view text) {
+  std::string out;
+  for (char ch : text) switch (ch) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += ch;
+    }
   return out;
 }
 

@@ -11,6 +11,7 @@
 // one difference: rasters drawn after vectors still end up underneath them (no picture does that
 // where it matters).
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -65,5 +66,9 @@ Recording* active();
 
 // Base64 (RFC 4648, with padding).
 std::string base64(const std::vector<unsigned char>& bytes);
+
+// Text for an XML or HTML element or attribute value: &, <, > and " as entities (the SVG's
+// legend text, report.html's title).
+std::string escape_markup(std::string_view text);
 
 }  // namespace gs::render::svg
