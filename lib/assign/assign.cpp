@@ -1,5 +1,8 @@
 #include "assign/assign.h"
 
+#include <optional>
+#include <tuple>
+
 #include <memory>
 
 #include <algorithm>
@@ -270,6 +273,40 @@ Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission&
   plan.planned_total_distance = distance;
   report_progress(options.progress, 1, 1);
   return plan;
+}
+
+Plan assign_best_cover(const PoseSet& poses, const Terrain25D& terrain, const Mission& mission,
+                       const AssignOptions& options, std::vector<std::string>* tried) {
+  std::vector<PoseSet> candidates{poses};
+  if (options.certify && options.launch.empty())
+    for (const CoverCandidate& c : poses.candidates)
+      if (!c.steps.empty()) candidates.push_back(select_cover(poses, c.method));
+  if (candidates.size() == 1) {
+    Plan plan = assign_plan(poses, terrain, mission, options);
+    plan.cover = poses.method;
+    return plan;
+  }
+  std::optional<Plan> best;
+  auto rank = [](const Plan& p) {
+    const PlanCertificate& c = *p.certificate;
+    const bool certified = c.certified == c.transitions && c.ideal_final_cells == 0;
+    return std::make_tuple(!certified, c.ideal_final_cells > 0, c.transitions - c.certified, p.team_size);
+  };
+  for (size_t k = 0; k < candidates.size(); ++k) {
+    AssignOptions o = options;
+    o.progress = progress_part(options.progress, static_cast<double>(k) / candidates.size(),
+                               static_cast<double>(k + 1) / candidates.size());
+    Plan plan = assign_plan(candidates[k], terrain, mission, o);
+    plan.cover = candidates[k].method;
+    if (tried) {
+      const PlanCertificate& c = *plan.certificate;
+      tried->push_back(plan.cover + ": " + std::to_string(plan.team_size) + " UAVs, " + std::to_string(c.certified) +
+                       " of " + std::to_string(c.transitions) + " transitions certified, " +
+                       std::to_string(c.ideal_final_cells) + " cells left");
+    }
+    if (!best || rank(plan) < rank(*best)) best = std::move(plan);
+  }
+  return std::move(*best);
 }
 
 }  // namespace gs::assign

@@ -1,6 +1,7 @@
 #pragma once
 // gs-assign: which UAV flies to which pose, step by step (DESIGN §6). See docs/flight.md.
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 #include "assign/hungarian.h"
@@ -43,5 +44,17 @@ Eigen::MatrixXd travel_time_matrix(const std::vector<Point3>& from, const std::v
 // set, a team_size that contradicts the steps, wrong launch count, or invalid motion limits.
 Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission& mission,
                  const AssignOptions& options = {});
+
+// The plan of the cover candidate the certificate prefers (PoseSet::candidates; docs/cover.md,
+// "Two covers"). Every candidate is planned by assign_plan, and the first by this order is kept:
+// certified (every transition, and the discrete plan clears E); then a discrete plan that clears
+// E, idle UAVs included; then fewer failed transitions (safety before cost: among plans the
+// certificate refuses, the one closest to a proof); then fewer UAVs; then the file's order, its
+// own steps first. Plan::cover names the candidate. Without certification, without
+// candidates, or with launch positions (made for one team), the file's steps are planned.
+// `tried`, when given, receives one line per candidate planned ("passes: 34 UAVs, 733 of 755
+// transitions certified, 0 cells left"), in the order planned.
+Plan assign_best_cover(const PoseSet& poses, const Terrain25D& terrain, const Mission& mission,
+                       const AssignOptions& options = {}, std::vector<std::string>* tried = nullptr);
 
 }  // namespace gs::assign

@@ -98,10 +98,26 @@ struct PoseStep {
   std::vector<Pose> poses;
 };
 
+// One way gs-cover placed the poses, with the team it needs and the cells of E its discrete plan
+// leaves contaminated at the end (docs/cover.md, "Two covers").
+struct CoverCandidate {
+  std::string method;  // "invariant" | "passes"
+  int team_size = 0;
+  size_t cells_left = 0;
+  std::vector<PoseStep> steps;  // its poses; empty for the one PoseSet::steps holds
+};
+
 struct PoseSet {
   std::vector<PoseStep> steps;
   int team_size = 0;  // max over steps of poses.size()
+  std::string method;                      // the candidate `steps` holds ("" when not recorded)
+  std::vector<CoverCandidate> candidates;  // every candidate placed, that one included
 };
+
+// `poses` with the candidate named `method` as its steps (gs-assign keeps the candidate whose plan
+// the certificate prefers, and plan.json names it). Throws gs::Error when there is no such
+// candidate; an empty `method` or the one already held changes nothing.
+PoseSet select_cover(const PoseSet& poses, const std::string& method);
 
 // ---- gs-plan/1 (gs-assign) --------------------------------------------------------------------
 
@@ -142,6 +158,7 @@ struct Plan {
   double planned_mission_time = 0;  // seconds
   double planned_total_distance = 0;  // metres, all UAVs
   std::optional<PlanCertificate> certificate;  // absent when gs-assign did not certify
+  std::string cover;  // the poses' candidate it was planned from (PoseSet::method); "" if not recorded
 };
 
 // ---- gs-flight/1 (gs-fly) ---------------------------------------------------------------------

@@ -188,20 +188,20 @@ SweepPlan read_sweep_body(const JsonView& root) {
 
 // ---- poses --------------------------------------------------------------------------------------
 
-Json poses_body(const PoseSet& p) {
+namespace {
+
+Json steps_json(const std::vector<PoseStep>& pose_steps) {
   Json steps = Json::array();
-  for (const auto& step : p.steps) {
+  for (const auto& step : pose_steps) {
     Json poses = Json::array();
     for (const auto& pose : step.poses) poses.push_back({{"position", to_json(pose.position)}, {"line", pose.line}});
     steps.push_back({{"poses", poses}});
   }
-  return {{"team_size", p.team_size}, {"steps", steps}};
+  return steps;
 }
 
-PoseSet read_poses_body(const JsonView& root) {
-  PoseSet p;
-  p.team_size = static_cast<int>(root["team_size"].integer_in(0, 1 << 20));
-  p.steps = read_array<PoseStep>(root["steps"], [](const JsonView& v) {
+std::vector<PoseStep> read_pose_steps(const JsonView& steps) {
+  return read_array<PoseStep>(steps, [](const JsonView& v) {
     v.only_keys({"poses"});
     PoseStep step;
     step.poses = read_array<Pose>(v["poses"], [](const JsonView& q) {
@@ -210,6 +210,62 @@ PoseSet read_poses_body(const JsonView& root) {
     });
     return step;
   });
+}
+
+int most_poses(const std::vector<PoseStep>& steps) {
+  size_t most = 0;
+  for (const auto& s : steps) most = std::max(most, s.poses.size());
+  return static_cast<int>(most);
+}
+
+}  // namespace
+
+PoseSet select_cover(const PoseSet& poses, const std::string& method) {
+  if (method.empty() || method == poses.method) return poses;
+  for (const CoverCandidate& c : poses.candidates)
+    if (c.method == method && !c.steps.empty()) {
+      PoseSet out = poses;
+      out.steps = c.steps;
+      out.team_size = most_poses(c.steps);
+      out.method = method;
+      return out;
+    }
+  throw Error("the plan was made from the poses' \"" + method + "\" cover, which the poses file does not hold");
+}
+
+Json poses_body(const PoseSet& p) {
+  Json body = {{"team_size", p.team_size}, {"steps", steps_json(p.steps)}};
+  if (!p.method.empty()) {
+    Json candidates = Json::array();
+    for (const auto& c : p.candidates) {
+      Json candidate = {{"method", c.method}, {"team_size", c.team_size}, {"cells_left", c.cells_left}};
+      if (!c.steps.empty()) candidate["steps"] = steps_json(c.steps);
+      candidates.push_back(candidate);
+    }
+    body["cover"] = {{"method", p.method}, {"candidates", candidates}};
+  }
+  return body;
+}
+
+PoseSet read_poses_body(const JsonView& root) {
+  PoseSet p;
+  p.team_size = static_cast<int>(root["team_size"].integer_in(0, 1 << 20));
+  p.steps = read_pose_steps(root["steps"]);
+  if (auto cover = root.optional("cover")) {
+    cover->only_keys({"method", "candidates"});
+    p.method = (*cover)["method"].string();
+    p.candidates = read_array<CoverCandidate>((*cover)["candidates"], [](const JsonView& c) {
+      c.only_keys({"method", "team_size", "cells_left", "steps"});
+      CoverCandidate candidate{c["method"].string(), static_cast<int>(c["team_size"].integer_in(0, 1 << 20)),
+                               static_cast<size_t>(c["cells_left"].integer_in(0, int64_t{1} << 40)), {}};
+      if (auto steps = c.optional("steps")) {
+        candidate.steps = read_pose_steps(*steps);
+        if (most_poses(candidate.steps) != candidate.team_size)
+          c["team_size"].fail("is not the largest number of poses in a step of its steps");
+      }
+      return candidate;
+    });
+  }
   size_t most = 0;
   for (const auto& s : p.steps) most = std::max(most, s.poses.size());
   if (static_cast<size_t>(p.team_size) != most)
@@ -249,6 +305,7 @@ Json plan_body(const Plan& p) {
                            {"failed_steps", c.failed_steps},
                            {"ideal_final_cells", c.ideal_final_cells}};
   }
+  if (!p.cover.empty()) body["cover"] = p.cover;
   return body;
 }
 
@@ -266,6 +323,7 @@ Plan read_plan_body(const JsonView& root) {
     pc.ideal_final_cells = static_cast<size_t>((*c)["ideal_final_cells"].integer_in(0, 1LL << 40));
     p.certificate = pc;
   }
+  if (auto cover = root.optional("cover")) p.cover = cover->string();
   p.team_size = static_cast<int>(root["team_size"].integer_in(1, 1 << 20));
   p.planned_mission_time = root["planned_mission_time"].non_negative();
   p.planned_total_distance = root["planned_total_distance"].non_negative();
@@ -377,14 +435,14 @@ SweepPlan read_sweep_file(const std::string& path) {
 }
 PoseSet read_poses_file(const std::string& path) {
   return read_file_of_kind(path, "poses", [](const JsonView& r) {
-    r.only_keys({GS_ENVELOPE_KEYS, "team_size", "steps", "stats"});
+    r.only_keys({GS_ENVELOPE_KEYS, "team_size", "steps", "cover", "stats"});
     return read_poses_body(r);
   });
 }
 Plan read_plan_file(const std::string& path) {
   return read_file_of_kind(path, "plan", [](const JsonView& r) {
     r.only_keys({GS_ENVELOPE_KEYS, "team_size", "planned_mission_time", "planned_total_distance", "launch", "uavs",
-                 "certificate", "stats"});
+                 "certificate", "cover", "stats"});
     return read_plan_body(r);
   });
 }
@@ -404,6 +462,13 @@ StageOutputs read_stage_outputs(const StageOutputPaths& paths) {
   if (!paths.sweep.empty()) out.sweep = read_sweep_file(paths.sweep);
   if (!paths.poses.empty()) out.poses = read_poses_file(paths.poses);
   if (!paths.plan.empty()) out.plan = read_plan_file(paths.plan);
+  if (out.poses && out.plan) {
+    try {
+      out.poses = select_cover(*out.poses, out.plan->cover);
+    } catch (const Error& e) {
+      throw Error(paths.plan + ": " + e.what() + " (" + paths.poses + ")");
+    }
+  }
   return out;
 }
 

@@ -7,12 +7,15 @@
 #include <iterator>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
 
 #include "core/error.h"
 #include "cover/distance.h"
+#include "cover/invariant.h"
+#include "core/motion.h"
 
 namespace gs::cover {
 namespace {
@@ -74,6 +77,8 @@ CoverOptions with_mission(CoverOptions options, const Mission& mission, double r
   options.swept_ends = 2 * mission.delta();
   options.swept_line = 2 * mission.delta();
   options.unseen_cells = true;
+  options.choose = true;
+  options.line_advance = mission.delta();
   // Douglas–Peucker moves the boundary by at most epsilon: one cell more covers the rest.
   options.extension = mission.epsilon + resolution;
   return options;
@@ -316,8 +321,9 @@ void for_each_step(size_t steps, int threads, ProgressCounter& done, const Fn& f
 
 }  // namespace
 
-PoseSet cover_sweep(const visibility::DetectionSets& sets, const SweepPlan& sweep,
-                    const CoverOptions& options) {
+namespace {
+
+PoseSet cover_once(const visibility::DetectionSets& sets, const SweepPlan& sweep, const CoverOptions& options) {
   const Terrain25D& terrain = sets.terrain();
   if (!(sets.sensor().sensor_range > 0))
     throw Error("cover: the sensor range must be > 0, got " + fmt(sets.sensor().sensor_range));
@@ -343,6 +349,7 @@ PoseSet cover_sweep(const visibility::DetectionSets& sets, const SweepPlan& swee
   // (L(1), the root: the team gathers there).
   std::vector<std::vector<std::vector<LineCell>>> lines(steps);
   std::vector<std::vector<char>> posed(steps);
+  std::vector<std::vector<Cell>> core(steps);  // the line cells before the extension into E
   for_each_step(steps, threads, lines_done, [&](size_t t) {
     const SweepStep& step = sweep.steps[t];
     const bool all_zero = std::all_of(step.lines.begin(), step.lines.end(),
@@ -353,6 +360,7 @@ PoseSet cover_sweep(const visibility::DetectionSets& sets, const SweepPlan& swee
       auto cells = rasterize_line(step.lines[l].points, terrain.geo, terrain.height.cols, terrain.height.rows,
                                   "sweep step " + std::to_string(t) + ", line " + std::to_string(l));
       posed[t][l] = all_zero || !zero_length(step.lines[l].points);
+      for (const LineCell& lc : cells) core[t].push_back(lc.cell);
       lines[t][l] = extend_into_free_space(cells, step.lines[l].points, terrain, options.extension);
     }
   });
@@ -467,10 +475,75 @@ PoseSet cover_sweep(const visibility::DetectionSets& sets, const SweepPlan& swee
       for (const Cell& c : more) add_pose(where.first, c, where.second);
     }
   }
+  // 5. The invariant (cover/invariant.h): what the lines have cleared stays clear in the
+  // discrete model; the doors where contamination would get back behind the lines are seen.
+  if (options.invariant) {
+    std::vector<std::vector<Cell>> barrier(steps);
+    for (size_t t = 0; t < steps; ++t) barrier[t] = cells_of_step(t);
+    ClearedParameters parameters;
+    const double res = terrain.geo.resolution, range_cells = sets.sensor().sensor_range / res;
+    parameters.advance_cells = static_cast<int>(std::ceil(options.line_advance / res - 1e-9)) + 2;
+    parameters.pocket_cells = static_cast<size_t>(std::ceil(3.14159265358979 * range_cells * range_cells));
+    const Grid<int32_t> cleared = first_cleared_step(terrain, barrier, core, parameters);
+    std::vector<std::vector<Cell>> work = chosen;
+    hold_invariant(sets, cleared, barrier, work, kProtocolTolerance);
+    for (size_t t = 0; t < steps; ++t) {
+      for (size_t i = chosen[t].size(); i < work[t].size(); ++i) {
+        const Cell c = work[t][i];
+        size_t nearest = 0;
+        double best = std::numeric_limits<double>::infinity();
+        for (size_t l = 0; l < lines[t].size(); ++l)
+          for (const LineCell& lc : lines[t][l]) {
+            const double d = std::hypot(lc.cell.col - c.col, lc.cell.row - c.row);
+            if (d < best) {
+              best = d;
+              nearest = l;
+            }
+          }
+        add_pose(t, c, nearest);
+      }
+    }
+  }
   for (const PoseStep& s : result.steps)
     result.team_size = std::max(result.team_size, static_cast<int>(s.poses.size()));
   report_progress(options.progress, 1, 1);
   return result;
+}
+
+// The cells of E the discrete plan of `poses` leaves contaminated at its last step.
+size_t cells_left(const visibility::DetectionSets& sets, const PoseSet& poses) {
+  const Terrain25D& terrain = sets.terrain();
+  std::vector<std::vector<Cell>> cells(poses.steps.size());
+  for (size_t t = 0; t < poses.steps.size(); ++t)
+    for (const Pose& p : poses.steps[t].poses) cells[t].push_back(terrain.geo.cell_of(p.position.x, p.position.y));
+  return cover::cells_left(sets, cells, kProtocolTolerance);
+}
+
+}  // namespace
+
+PoseSet cover_sweep(const visibility::DetectionSets& sets, const SweepPlan& sweep, const CoverOptions& options) {
+  if (!options.choose) return cover_once(sets, sweep, options);
+  // Two covers (cover.h): the passes, and the line cover held by the invariant alone.
+  CoverOptions passes = options, invariant = options;
+  passes.invariant = false;
+  passes.progress = progress_part(options.progress, 0, 0.5);
+  invariant.invariant = true;
+  invariant.swept_ends = invariant.swept_line = 0;
+  invariant.unseen_cells = false;
+  invariant.progress = progress_part(options.progress, 0.5, 1);
+  PoseSet by_passes = cover_once(sets, sweep, passes);
+  PoseSet by_invariant = cover_once(sets, sweep, invariant);
+  CoverCandidate a{"invariant", by_invariant.team_size, 0, {}};
+  CoverCandidate b{"passes", by_passes.team_size, cells_left(sets, by_passes), {}};
+  // The file's steps: the passes' only where their discrete plan clears E with fewer UAVs (the
+  // invariant's does by construction); the other candidate goes with them, for gs-assign.
+  const bool passes_first = b.cells_left == 0 && b.team_size < a.team_size;
+  PoseSet& kept = passes_first ? by_passes : by_invariant;
+  (passes_first ? a : b).steps = (passes_first ? by_invariant : by_passes).steps;
+  kept.method = passes_first ? "passes" : "invariant";
+  kept.candidates = {a, b};
+  report_progress(options.progress, 1, 1);
+  return std::move(kept);
 }
 
 PoseSet cover_sweep(const Terrain25D& terrain, const SweepPlan& sweep, const Mission& mission,

@@ -47,6 +47,12 @@
 // within half a cell go to the later step), by the same set cover. Cost: the unseen cells times
 // all line cells of all steps, which is small as long as the sweep covers the map.
 //
+// (5) The invariant (cover/invariant.h): what the lines have cleared stays clear in the discrete
+// model; a step that would let contamination back behind its lines gets poses at the doors.
+// Two covers (CoverOptions::choose, the pipeline's): parts 1–4, and part 1 (without the ends) with
+// part 5 alone; both go into the poses file, and gs-assign keeps the one the certificate prefers
+// (docs/cover.md, "The invariant, and two covers").
+//
 // Zero-length lines. A line whose vertices all coincide (a half that has shrunk into a corner
 // between two reached edges, or a line about to grow from a boundary point) has an empty gap
 // behind it and costs 0 UAVs (DESIGN §4): it gets no pose when its step has a line of positive
@@ -96,6 +102,14 @@ struct CoverOptions {
   // Also see, once, every cell of E that no pose sees otherwise, at the last step whose lines pass
   // closest to it (part 4 above).
   bool unseen_cells = false;
+  // Hold the discrete invariant (cover/invariant.h): poses where contamination would get back
+  // behind the lines in the discrete model.
+  bool invariant = false;
+  double line_advance = 0;  // metres the lines move at most from one step to the next (δ)
+  // Place the poses two ways, with the passes above (invariant off) and with the line cover and
+  // the invariant alone, and keep the one with fewer UAVs among those whose discrete plan clears
+  // E; ties and doubt go to the invariant (see "Two covers" above).
+  bool choose = false;
   // Told how far the cover has got (steps of each pass; core/progress.h); no effect on the poses.
   ProgressSink progress;
 };

@@ -74,9 +74,11 @@ endforeach()
 # the flight log. No golden files (the data is not bundled). Labelled full-size: the sanitizer run
 # of scripts/test leaves it out (it would take most of the CI's time there).
 # Real elevation data: GeoTIFF DSMs of a generated city with a NoData corner, in degrees and as a
-# palette (refused with the exact line), the mission in metres: at 1.5 m per cell planned, certified
-# and verified; at 2 m not certified and failed by the replay, the evidence kept (real_dsm_test.sh).
-foreach(case "1.5;verified" "2;violated")
+# palette (refused with the exact line), the mission in metres: planned, certified and verified at
+# 1.5 m and at 2 m per cell (at 2 m the passes' cover left cells behind and its plan failed the
+# replay, before gs-cover held the discrete invariant; real_dsm_test.sh also checks that a plan the
+# replay fails keeps its evidence and is not certified).
+foreach(case "1.5;verified" "2;verified")
   list(GET case 0 res)
   list(GET case 1 expect)
   add_test(NAME real_dsm_${res}m

@@ -37,12 +37,13 @@ int main(int argc, char** argv) {
         gs::check_document_map(opt.input, "poses", map);
         gs::Mission mission = gs::resolve_mission(opt.mission, map, keys);
         gs::Progress progress = ctx.progress(opt.no_certify ? "assigning" : "assigning and certifying");
-        gs::Plan plan = gs::assign::assign_plan(poses, map.terrain, mission, [&] {
+        std::vector<std::string> tried;
+        gs::Plan plan = gs::assign::assign_best_cover(poses, map.terrain, mission, [&] {
           gs::assign::AssignOptions o;
           o.certify = !opt.no_certify;
           o.progress = progress.sink();
           return o;
-        }());
+        }(), &tried);
         progress.finish();
         std::vector<gs::InputRef> inputs = gs::collect_inputs({opt.input}, &map, opt.mission);
         gs::Json doc = gs::make_document("plan", ctx.tool(), gs::mission_to_json(mission, keys), inputs);
@@ -53,6 +54,11 @@ int main(int argc, char** argv) {
         if (const auto& c = plan.certificate)
           line += "; " + std::to_string(c->certified) + " of " + std::to_string(c->transitions) +
                   " transitions certified (" + std::to_string(c->repaired) + " by splitting their departure phases)";
+        if (tried.size() > 1) {
+          line += "; covers planned: ";
+          for (size_t k = 0; k < tried.size(); ++k) line += (k ? "; " : "") + tried[k];
+          line += "; kept " + plan.cover;
+        }
         ctx.log(line);
       });
 }
