@@ -1,19 +1,26 @@
 #pragma once
 // The discrete invariant gs-cover holds, and the repair that holds it (docs/cover.md, "The
-// invariant").
+// invariant, and two covers").
 //
 // The sweep's cleared region on the raster. B(t) is the set of cells of E that the lines of step t
 // pass through (every line, guards and zero-length ones included, continued into E at its ends as
-// the cover continues them). S(t), the cells the sweep has cleared by step t:
-//     S(0) = B(0)
-//     S(t) = B(t) ∪ every cell of E − B(t) that is 4-connected through E − B(t) to a cell of
-//            S(t − 1) − B(t)
+// the cover continues them); C(t) ⊆ B(t) are the lines' own cells, without the continuations.
+// N_t(x): x lies within `advance_cells` 8-neighbour steps of C(t) (through E). S(t), the cells the
+// sweep has cleared by step t:
+//     S(0) = C(0)
+//     S(t) = C(t) ∪ A(t) ∪ P(t), where A(t) are the cells of E − B(t) with N_t and N_{t−1}
+//            (between the old and the new lines) 4-connected through such cells to a cell of
+//            S(t − 1) − B(t), and P(t) every part of E − B(t) − S(t − 1) − A(t), 4-connected and
+//            no larger than `pocket_cells`, next to A(t)
 // and S(T − 1) = E at the last step (the lines have closed). The lines of a step cut E into the
 // parts ahead of them and behind them; what the lines passed over since the step before is joined
-// to the part behind, and so is every pocket of E outside the sweep's polygon once the lines have
-// passed its mouth (nothing of E stays outside the sweep: it is cleared with the region it opens
-// on). 4-connectivity keeps a line that meets a wall corner to corner from joining the two sides
-// (the contamination model is 8-connected and still sees that gap, as a door below). S only grows.
+// to the part behind, and so is a pocket of E outside the sweep's polygon once the lines have
+// passed its mouth (cleared with the region it opens on). The distance bound keeps a way around
+// the lines (E joins what the polygon separates) from joining what lies ahead: the cells beside
+// such a way are doors below. A larger part stays ahead. 4-connectivity keeps a line that meets a
+// wall corner to corner from joining the two sides (the contamination model is 8-connected and
+// still sees that gap, as a door). The continuations separate but do not join S: a continuation
+// past a line's bend may stick out into what lies ahead. S only grows.
 //
 // The ideal state. With R(t) = ∪ rest(p) over the poses p of step t (what a UAV hovering at p
 // within the protocol's tolerance sees whatever it does; certify/certificate.h), the contaminated
