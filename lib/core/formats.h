@@ -187,6 +187,10 @@ struct FlightSummary {
   // Largest horizontal distance of a UAV from its reference segment (the protocol's tolerance,
   // docs/certificate.md), metres.
   double max_reference_deviation = 0;
+  // The flown state's extremes over every physics step (3D; acceleration without gravity), to hold
+  // against the mission's max_speed and max_acceleration: m/s and m/s².
+  double max_flown_speed = 0;
+  double max_flown_acceleration = 0;
 };
 
 }  // namespace gs

@@ -372,6 +372,8 @@ Json flight_body(const FlightSummary& f) {
           // One UAV has no one to keep apart from: null rather than infinity, which JSON lacks.
           {"min_separation", std::isfinite(f.min_separation) ? Json(f.min_separation) : Json(nullptr)},
           {"max_reference_deviation", f.max_reference_deviation},
+          {"max_flown_speed", f.max_flown_speed},
+          {"max_flown_acceleration", f.max_flown_acceleration},
           {"uavs", uavs}};
 }
 
@@ -383,6 +385,8 @@ FlightSummary read_flight_body(const JsonView& root) {
   const JsonView sep = root["min_separation"];
   f.min_separation = sep.raw().is_null() ? std::numeric_limits<double>::infinity() : sep.non_negative();
   f.max_reference_deviation = root["max_reference_deviation"].non_negative();
+  f.max_flown_speed = root["max_flown_speed"].non_negative();
+  f.max_flown_acceleration = root["max_flown_acceleration"].non_negative();
   auto uavs = root["uavs"];
   const long long team = root["team_size"].integer_in(1, 1 << 20);
   if (uavs.array_size() != static_cast<size_t>(team))
@@ -450,7 +454,8 @@ Plan read_plan_file(const std::string& path) {
 FlightSummary read_flight_file(const std::string& path) {
   return read_file_of_kind(path, "flight", [](const JsonView& r) {
     r.only_keys({GS_ENVELOPE_KEYS, "team_size", "mission_time", "min_terrain_clearance", "min_separation",
-                 "max_reference_deviation", "uavs", "log", "stats"});
+                 "max_reference_deviation", "max_flown_speed", "max_flown_acceleration", "uavs", "log",
+                 "stats"});
     return read_flight_body(r);
   });
 }

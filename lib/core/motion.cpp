@@ -16,7 +16,7 @@ bool finite_positive(double v) { return std::isfinite(v) && v > 0; }
 
 }  // namespace
 
-TrapezoidProfile trapezoid(double distance, double max_speed, double max_acceleration) {
+TrapezoidProfile trapezoid(double distance, double max_speed, double max_acceleration, double rise_time) {
   if (!finite_positive(max_speed))
     throw Error("motion", "max_speed must be positive and finite, got " + shortest(max_speed) + " m/s");
   if (!finite_positive(max_acceleration))
@@ -24,10 +24,13 @@ TrapezoidProfile trapezoid(double distance, double max_speed, double max_acceler
                               shortest(max_acceleration) + " m/s^2");
   if (!(std::isfinite(distance) && distance >= 0))
     throw Error("motion", "distance must be finite and non-negative, got " + shortest(distance) + " m");
+  if (!(std::isfinite(rise_time) && rise_time >= 0))
+    throw Error("motion", "rise time must be finite and non-negative, got " + shortest(rise_time) + " s");
   TrapezoidProfile p;
   p.distance = distance;
   p.max_speed = max_speed;
   p.max_acceleration = max_acceleration;
+  p.rise_time = rise_time;
   if (distance == 0) return p;
   // Distance needed to reach max_speed and stop again: v²/a.
   if (distance >= max_speed * max_speed / max_acceleration) {
@@ -42,9 +45,9 @@ TrapezoidProfile trapezoid(double distance, double max_speed, double max_acceler
   return p;
 }
 
-double TrapezoidProfile::position(double t) const {
-  const double total = duration();
-  if (t <= 0 || total == 0) return t <= 0 ? 0 : distance;
+double TrapezoidProfile::trapezoid_position(double t) const {
+  const double total = 2 * accel_time + cruise_time;
+  if (t <= 0) return 0;
   if (t >= total) return distance;
   const double a = max_acceleration;
   if (t < accel_time) return 0.5 * a * t * t;
@@ -53,20 +56,51 @@ double TrapezoidProfile::position(double t) const {
   return distance - 0.5 * a * rest * rest;
 }
 
-double TrapezoidProfile::speed(double t) const {
-  const double total = duration();
+double TrapezoidProfile::trapezoid_speed(double t) const {
+  const double total = 2 * accel_time + cruise_time;
   if (t <= 0 || t >= total) return 0;
   if (t < accel_time) return max_acceleration * t;
   if (t < accel_time + cruise_time) return peak_speed;
   return max_acceleration * (total - t);
 }
 
+// The trapezoid is symmetric (position(T − u) = distance − position(u)), so its integral over
+// [0, T] is distance · T / 2, and the braking part integrates from that end.
+double TrapezoidProfile::trapezoid_integral(double t) const {
+  const double total = 2 * accel_time + cruise_time, a = max_acceleration;
+  if (t <= 0) return 0;
+  if (t >= total) return 0.5 * distance * total + distance * (t - total);
+  if (t < accel_time) return a * t * t * t / 6;
+  if (t < accel_time + cruise_time) {
+    const double u = t - accel_time;
+    return a * accel_time * accel_time * accel_time / 6 + 0.5 * a * accel_time * accel_time * u +
+           0.5 * peak_speed * u * u;
+  }
+  const double rest = total - t;
+  return 0.5 * distance * total - distance * rest + a * rest * rest * rest / 6;
+}
+
+double TrapezoidProfile::position(double t) const {
+  if (distance == 0 || t <= 0) return 0;
+  if (t >= duration()) return distance;
+  if (rise_time == 0) return trapezoid_position(t);
+  return (trapezoid_integral(t) - trapezoid_integral(t - rise_time)) / rise_time;
+}
+
+double TrapezoidProfile::speed(double t) const {
+  if (distance == 0 || t <= 0 || t >= duration()) return 0;
+  if (rise_time == 0) return trapezoid_speed(t);
+  return (trapezoid_position(t) - trapezoid_position(t - rise_time)) / rise_time;
+}
+
 double TrapezoidProfile::acceleration(double t) const {
-  const double total = duration();
-  if (t < 0 || t >= total) return 0;
-  if (t < accel_time) return max_acceleration;
-  if (t < accel_time + cruise_time) return 0;
-  return -max_acceleration;
+  if (distance == 0 || t < 0 || t >= duration()) return 0;
+  if (rise_time == 0) {
+    if (t < accel_time) return max_acceleration;
+    if (t < accel_time + cruise_time) return 0;
+    return -max_acceleration;
+  }
+  return (trapezoid_speed(t) - trapezoid_speed(t - rise_time)) / rise_time;
 }
 
 double terrain_height_at(const Terrain25D& terrain, double x, double y) {
@@ -234,9 +268,9 @@ Transfer plan_transfer(const Point3& a, const Point3& b, const Terrain25D& terra
     cruise = std::max(cruise, max_terrain_along(terrain, a.x, a.y, b.x, b.y) + limits.clearance);
   }
   tr.cruise_z = cruise;
-  tr.climb = trapezoid(cruise - a.z, limits.max_speed, limits.max_acceleration);
-  tr.cruise = trapezoid(horizontal, limits.max_speed, limits.max_acceleration);
-  tr.descend = trapezoid(cruise - b.z, limits.max_speed, limits.max_acceleration);
+  tr.climb = trapezoid(cruise - a.z, limits.max_speed, limits.max_acceleration, limits.rise_time);
+  tr.cruise = trapezoid(horizontal, limits.max_speed, limits.max_acceleration, limits.rise_time);
+  tr.descend = trapezoid(cruise - b.z, limits.max_speed, limits.max_acceleration, limits.rise_time);
   return tr;
 }
 

@@ -38,28 +38,46 @@ inline double distance_from_reference(double x, double y, double ax, double ay, 
 }
 
 // Motion along a straight line of length `distance` from rest to rest with |v| ≤ max_speed and
-// |a| ≤ max_acceleration, accelerating and braking as hard as allowed (a triangle when the line is
-// too short to reach max_speed).
+// |a| ≤ max_acceleration: the trapezoid that accelerates and brakes as hard as allowed (a triangle
+// when the line is too short to reach max_speed), averaged over a sliding window of `rise_time`
+// seconds. The average of the trapezoid's positions over [t − rise_time, t] keeps the distance and
+// both limits (an average of speeds ≤ v and of accelerations ≤ a) and makes the acceleration
+// continuous: it ramps up and down in rise_time (jerk ≤ 2 max_acceleration / rise_time), which a
+// quadrotor, whose acceleration follows its tilt, can track without falling behind and then
+// overshooting the speed (docs/flight.md). The leg lasts rise_time longer than the trapezoid.
 struct TrapezoidProfile {
   double distance = 0;
   double max_speed = 1;
   double max_acceleration = 1;
-  double accel_time = 0;   // duration of the acceleration (and of the braking) phase
+  double accel_time = 0;   // duration of the trapezoid's acceleration (and braking) phase
   double cruise_time = 0;  // duration at peak_speed
   double peak_speed = 0;
+  double rise_time = 0;    // s, the averaging window (0: the plain trapezoid)
 
-  double duration() const { return 2 * accel_time + cruise_time; }
+  double duration() const { return distance > 0 ? 2 * accel_time + cruise_time + rise_time : 0; }
   // Distance travelled, speed and signed acceleration at time t (clamped to [0, duration()]).
   double position(double t) const;
   double speed(double t) const;
   double acceleration(double t) const;
+
+ private:
+  double trapezoid_position(double t) const;
+  double trapezoid_speed(double t) const;
+  double trapezoid_integral(double t) const;  // ∫₀ᵗ trapezoid_position
 };
 
-// Throws gs::Error unless distance ≥ 0 and both limits are positive and finite.
-TrapezoidProfile trapezoid(double distance, double max_speed, double max_acceleration);
-inline double trapezoid_time(double distance, double max_speed, double max_acceleration) {
-  return trapezoid(distance, max_speed, max_acceleration).duration();
+// Throws gs::Error unless distance ≥ 0, both limits are positive and finite and rise_time is
+// finite and non-negative.
+TrapezoidProfile trapezoid(double distance, double max_speed, double max_acceleration, double rise_time = 0);
+inline double trapezoid_time(double distance, double max_speed, double max_acceleration, double rise_time = 0) {
+  return trapezoid(distance, max_speed, max_acceleration, rise_time).duration();
 }
+
+// The time in which a transfer's acceleration builds up and falls off (TrapezoidProfile::rise_time):
+// about twice the time the simulated quadrotor's attitude loop takes to tilt to a new
+// acceleration (docs/flight.md, measured there), so that the flown speed and acceleration stay
+// within the mission's limits. Each leg lasts this much longer than the plain trapezoid.
+inline constexpr double kAccelerationRiseTime = 0.15;  // s
 
 // Height of the terrain at world point (x, y): the height of the cell containing it, with points
 // outside the raster clamped to the nearest border cell. An empty raster has height 0.
@@ -124,6 +142,7 @@ struct MotionLimits {
   double max_speed = 1;
   double max_acceleration = 1;
   double clearance = 1;
+  double rise_time = kAccelerationRiseTime;  // s, TrapezoidProfile::rise_time of every leg
   static MotionLimits of(const Mission& m) { return {m.max_speed, m.max_acceleration, m.clearance}; }
 };
 

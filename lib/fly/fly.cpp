@@ -89,7 +89,9 @@ FlightResult fly_plan(const Plan& plan, const Terrain25D& terrain, const Mission
   const MotionLimits limits = MotionLimits::of(mission);
   const double dt = 1.0 / opt.physics_rate;
   const long long log_every = std::llround(opt.physics_rate / opt.log_rate);
-  const QuadrotorModel model(opt.quad);
+  QuadrotorParams quad = opt.quad;
+  if (opt.keep_limits) quad.speed_limit = std::min(quad.speed_limit, limits.max_speed);
+  const QuadrotorModel model(quad);
 
   FlightResult result;
   result.step_start.assign(steps, 0.0);
@@ -99,7 +101,7 @@ FlightResult fly_plan(const Plan& plan, const Terrain25D& terrain, const Mission
   result.samples.reserve(n * 1024);
   double min_clearance = std::numeric_limits<double>::infinity();
   double min_separation = std::numeric_limits<double>::infinity();  // squared until the end
-  double max_deviation = 0;
+  double max_deviation = 0, max_speed2 = 0, max_acceleration2 = 0;
 
   std::vector<Uav> uavs(n);
   std::vector<Eigen::Vector3d> positions(n);  // compact copy for the separation check
@@ -237,7 +239,12 @@ FlightResult fly_plan(const Plan& plan, const Terrain25D& terrain, const Mission
     // Control and integration over [t, t + dt).
     for (size_t i = 0; i < n; ++i) {
       Uav& u = uavs[i];
-      const MotionState ref = u.transfer.at(t - u.transfer_start, u.group);
+      MotionState ref = u.transfer.at(t - u.transfer_start, u.group);
+      // The horizontal acceleration is fed forward from acceleration_lead seconds ahead: the
+      // quadrotor accelerates sideways only once it has tilted, and that takes about this long.
+      if (quad.acceleration_lead > 0)
+        ref.acceleration.head<2>() =
+            u.transfer.at(t - u.transfer_start + quad.acceleration_lead, u.group).acceleration.head<2>();
       const double error = (ref.position - u.state.position).norm();
       if (!(error <= opt.divergence_distance))  // also catches NaN
         throw Error("fly", "UAV " + std::to_string(i) + " diverged at t = " + num(t) + " s (" +
@@ -248,9 +255,11 @@ FlightResult fly_plan(const Plan& plan, const Terrain25D& terrain, const Mission
         result.min_rotor_thrust = std::min(result.min_rotor_thrust, v);
         result.max_rotor_thrust = std::max(result.max_rotor_thrust, v);
       }
-      const Eigen::Vector3d before = u.state.position;
+      const Eigen::Vector3d before = u.state.position, velocity_before = u.state.velocity;
       model.step(u.state, f, dt);
       u.distance += (u.state.position - before).norm();
+      max_speed2 = std::max(max_speed2, u.state.velocity.squaredNorm());
+      max_acceleration2 = std::max(max_acceleration2, (u.state.velocity - velocity_before).squaredNorm() / (dt * dt));
       if (u.reached) u.waiting += dt;
     }
     ++result.physics_steps;
@@ -268,6 +277,8 @@ FlightResult fly_plan(const Plan& plan, const Terrain25D& terrain, const Mission
   summary.min_terrain_clearance = min_clearance;
   summary.min_separation = std::sqrt(min_separation);
   summary.max_reference_deviation = max_deviation;
+  summary.max_flown_speed = std::sqrt(max_speed2);
+  summary.max_flown_acceleration = std::sqrt(max_acceleration2);
   if (result.physics_steps == 0) result.min_rotor_thrust = result.max_rotor_thrust = 0;
   report_progress(opt.progress, steps, steps);
   return result;

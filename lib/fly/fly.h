@@ -14,12 +14,21 @@
 
 namespace gs::fly {
 
+// How far above the mission's max_speed and max_acceleration the flown state may go, as a fraction
+// of each (docs/flight.md, "Limits"; measured there: 0.6 % and 11.5 % at worst). The tests hold
+// every flight to them.
+inline constexpr double kSpeedTolerance = 0.02;
+inline constexpr double kAccelerationTolerance = 0.15;
+
 struct FlyOptions {
   double physics_rate = 400;        // Hz, fixed integration and control step; ≥ 200
   double log_rate = 10;             // Hz; physics_rate must be an integer multiple of it
   double position_tolerance = kProtocolTolerance;  // m: a waypoint is reached within this distance...
   double speed_tolerance = 0.3;     // m/s: ...and below this speed
   QuadrotorParams quad;
+  // The controller keeps the mission's max_speed on the flown state too
+  // (QuadrotorParams::speed_limit), not only on the reference.
+  bool keep_limits = true;
   // Failure limits: a step fails (gs::Error) when it takes longer than
   // step_time_factor × its longest planned transfer + step_time_margin, and a UAV counts as
   // diverged when it is further than divergence_distance from its reference or its state is not

@@ -94,6 +94,24 @@ RotorThrusts mix_with(double lo, double hi, double inv_2l, double inv_4k, double
 
 }  // namespace
 
+namespace {
+// `command` shortened to at most `limit` by cutting its part along `path` first (the direction the
+// reference moves in): the part across the path is what keeps the UAV on its segment. Without a
+// path direction (the reference at rest) the whole command is scaled.
+Eigen::Vector3d within_limit(const Eigen::Vector3d& command, const Eigen::Vector3d& path, double limit) {
+  const double norm = command.norm();
+  if (!(norm > limit)) return command;
+  const double path_norm = path.norm();
+  if (!(path_norm > 0)) return command * (limit / norm);
+  const Eigen::Vector3d along_unit = path / path_norm;
+  const double along = command.dot(along_unit);
+  const Eigen::Vector3d across = command - along * along_unit;
+  const double across_norm = across.norm();
+  if (across_norm >= limit) return across * (limit / across_norm);
+  return across + std::copysign(std::sqrt(limit * limit - across_norm * across_norm), along) * along_unit;
+}
+}  // namespace
+
 RotorThrusts mix(const QuadrotorParams& p, double thrust, const Eigen::Vector3d& tau) {
   return mix_with(p.rotor_min_thrust, p.rotor_max_thrust, 1.0 / (2 * p.arm_length),
                   1.0 / (4 * p.yaw_moment_coefficient), thrust, tau);
@@ -107,7 +125,8 @@ RotorThrusts QuadrotorModel::control(const QuadState& s, const MotionState& ref,
   const double horizontal = correction.head<2>().norm();
   if (horizontal > p.max_correction_speed) correction.head<2>() *= p.max_correction_speed / horizontal;
   correction.z() = std::clamp(correction.z(), -p.max_correction_speed, p.max_correction_speed);
-  const Eigen::Vector3d v_cmd = ref.velocity + correction;
+  const Eigen::Vector3d path = ref.velocity.squaredNorm() > 0 ? ref.velocity : ref.acceleration;
+  const Eigen::Vector3d v_cmd = within_limit(ref.velocity + correction, path, p.speed_limit);
   // Velocity loop → acceleration command (with feed-forward and drag compensation).
   Eigen::Vector3d a_cmd = ref.acceleration + p.velocity_gain.cwiseProduct(v_cmd - s.velocity) +
                           (p.linear_drag * inv_mass_) * s.velocity;

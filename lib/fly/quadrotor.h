@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <limits>
 
 #include "core/motion.h"
 
@@ -39,6 +40,19 @@ struct QuadrotorParams {
   double max_descent_acceleration = 5.0;  // m/s² commanded downwards (< g keeps thrust positive)
   double max_tilt_rate = 4.0;         // rad/s commanded roll/pitch rate
   double max_yaw_rate = 2.0;          // rad/s commanded yaw rate
+  // The mission's speed limit, kept by the flown state and not only by the reference (gs-fly sets
+  // it from the mission; infinite: none): the position loop may not command a speed above it. What
+  // is cut is the part along the reference's direction, so a UAV that lags catches up no faster
+  // than allowed while the correction across its path, which keeps it within the protocol's
+  // tolerance, stays. (Acceleration is not clipped: a UAV late at the end of a leg needs to brake
+  // harder than the reference, or it overshoots the waypoint beyond the tolerance; it is kept by
+  // the smooth reference and acceleration_lead instead, docs/flight.md.)
+  double speed_limit = std::numeric_limits<double>::infinity();  // m/s
+  // How far ahead on the reference gs-fly takes the horizontal acceleration it feeds forward, s:
+  // the time the attitude loops take to tilt the thrust (measured in docs/flight.md). Without it
+  // the UAV falls about v × 0.14 s behind every change of speed and then overshoots the speed to
+  // catch up.
+  double acceleration_lead = 0.14;
 };
 
 struct QuadState {

@@ -19,6 +19,7 @@ import json, sys
 v = json.load(open(sys.argv[1]))
 assert v["guarantee"], "guarantee not held"
 PY
+/usr/bin/python3 tests/cli/check_flight_limits.py "$out/flight.json" "$out/flight.csv"
 if [ "$golden" = --no-golden ]; then
   exit 0
 elif [ -d "tests/golden/$map" ]; then

@@ -3,8 +3,8 @@
 # (PIPELINE_DIR/MAP/plan.json) for maps/MAP,
 # flown again at other speeds and accelerations (max_speed 0.25, 0.5 and 2 m/s; max_acceleration 0.5
 # and 4 m/s²), each flight verified by gs-verify and checked to keep the execution protocol's
-# tolerance (docs/certificate.md): a certified plan keeps the guarantee whatever the timing. The
-# one exception, 4 m/s², is explained below.
+# tolerance (docs/certificate.md) and the speed and acceleration limits within gs-fly's stated
+# tolerances (check_flight_limits.py): a certified plan keeps the guarantee whatever the timing.
 set -euo pipefail
 src=$1 bin=$2 pipeline=$3 work=$4 map=$5
 plan=$pipeline/$map/plan.json
@@ -18,18 +18,13 @@ for variant in "--max-speed 0.25" "--max-speed 0.5" "--max-speed 2" "--max-accel
   # shellcheck disable=SC2086
   "$bin/gs-fly" --quiet "$plan" --map maps/$map/map.json $variant -o "$out/$name.json" --log "$out/$name.csv"
   "$bin/gs-verify" --quiet "$out/$name.csv" --map maps/$map/map.json -o "$out/$name-verify.json"
+  /usr/bin/python3 tests/cli/check_flight_limits.py "$out/$name.json" "$out/$name.csv"
   /usr/bin/python3 - "$out/$name.json" "$plan" "$variant" <<'PY'
 import json, sys
 flight, plan, variant = json.load(open(sys.argv[1])), json.load(open(sys.argv[2])), sys.argv[3]
 tolerance = plan["certificate"]["tolerance"]
 deviation = flight["max_reference_deviation"]
 print(f"{variant}: mission {flight['mission_time']:.0f} s, largest deviation {deviation:.3f} m (tolerance {tolerance} m)")
-# At 4 m/s² the simulated quadrotor overshoots the end of a trapezoid leg (the reference's jerk is
-# unbounded there) by up to about 0.2 m: that flight verifies by replay, but leaves the protocol
-# the certificate assumes; jerk-limited references are the fix (issue on shorter missions).
-if variant != "--max-acceleration 4":
-    assert deviation <= tolerance, f"{variant}: a UAV strayed {deviation} m from its reference, beyond {tolerance} m"
-else:
-    assert deviation <= 0.25, f"{variant}: a UAV strayed {deviation} m from its reference"
+assert deviation <= tolerance, f"{variant}: a UAV strayed {deviation} m from its reference, beyond {tolerance} m"
 PY
 done

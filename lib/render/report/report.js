@@ -300,7 +300,8 @@
     div.appendChild(element("p", {},
       "Mission time " + formatTime(t.mission_time) + " (" + fixed(t.mission_time, 2) + " s), team of " + t.team_size +
       "; lowest clearance above the terrain " + fixed(t.min_terrain_clearance, 2) + " m, closest two UAVs " +
-      fixed(t.min_separation, 2) + " m, farthest from the reference path " + fixed(t.max_reference_deviation, 3) + " m."));
+      fixed(t.min_separation, 2) + " m, farthest from the reference path " + fixed(t.max_reference_deviation, 3) +
+      " m; fastest " + fixed(t.max_flown_speed, 3) + " m/s, hardest acceleration " + fixed(t.max_flown_acceleration, 2) + " m/s²."));
   }
 
   let timer = null;

@@ -254,9 +254,10 @@ TEST(AssignPlan, DefaultLaunchIsTheFirstStep) {
       EXPECT_EQ(u.waypoints[1], (Point3{9, 5, 6}));
     }
   }
-  const double expected_last = gs::trapezoid_time(std::hypot(11.0, 3.0), 1.5, 0.8);
+  const double rise = gs::kAccelerationRiseTime;
+  const double expected_last = gs::trapezoid_time(std::hypot(11.0, 3.0), 1.5, 0.8, rise);
   EXPECT_NEAR(plan.planned_mission_time,
-              gs::trapezoid_time(4.0, 1.5, 0.8) + expected_last, 1e-9);
+              gs::trapezoid_time(4.0, 1.5, 0.8, rise) + expected_last, 1e-9);
 }
 
 TEST(AssignPlan, ExplicitLaunchIsRecordedAndAssigned) {

@@ -60,6 +60,45 @@ TEST(Trapezoid, ProfileIsConsistentAndWithinLimits) {
   }
 }
 
+// The smoothed profile (the trapezoid averaged over rise_time): the same distance, within both
+// limits, rise_time longer, continuous in acceleration (jerk ≤ 2 a / rise_time), and its position,
+// speed and acceleration derivatives of one another; windows longer than the trapezoid too.
+TEST(Trapezoid, SmoothedProfileKeepsTheLimitsAndTheDistance) {
+  for (double rise : {0.15, 0.5, 3.0})
+    for (double d : {0.3, 1.0, 4.0, 25.0}) {
+      const auto plain = gs::trapezoid(d, 1.5, 0.8);
+      const auto p = gs::trapezoid(d, 1.5, 0.8, rise);
+      EXPECT_NEAR(p.duration(), plain.duration() + rise, 1e-12);
+      const int n = 20000;
+      const double dt = p.duration() / n;
+      double integrated = 0, prev_pos = 0, prev_acc = 0;
+      for (int i = 0; i < n; ++i) {
+        const double t = (i + 0.5) * dt;
+        EXPECT_LE(p.speed(t), 1.5 + 1e-12);
+        EXPECT_GE(p.speed(t), 0.0);
+        EXPECT_LE(std::abs(p.acceleration(t)), 0.8 + 1e-12);
+        integrated += p.speed(t) * dt;
+        const double pos = p.position((i + 1) * dt);
+        EXPECT_GE(pos, prev_pos - 1e-12);
+        prev_pos = pos;
+        // Derivatives, by central differences.
+        const double h = 1e-5;
+        EXPECT_NEAR((p.position(t + h) - p.position(t - h)) / (2 * h), p.speed(t), 1e-6);
+        EXPECT_NEAR((p.speed(t + h) - p.speed(t - h)) / (2 * h), p.acceleration(t), 1e-4);
+        // Continuous acceleration: the jerk is at most 2 a / rise_time (a / rise_time where the
+        // trapezoid cruises between accelerating and braking).
+        EXPECT_LE(std::abs(p.acceleration(t) - prev_acc), 2 * 0.8 / rise * dt + 1e-9);
+        prev_acc = p.acceleration(t);
+      }
+      EXPECT_NEAR(integrated, d, 1e-6 * d + 1e-9);
+      EXPECT_NEAR(p.position(p.duration()), d, 1e-9);
+      EXPECT_EQ(p.position(p.duration() + 1), d);
+      EXPECT_EQ(p.speed(p.duration() + 1), 0.0);
+    }
+  EXPECT_EQ(gs::trapezoid(0.0, 1, 1, 0.15).duration(), 0.0);  // a leg of no length takes no time
+  EXPECT_THROW(gs::trapezoid(1.0, 1.0, 1.0, -0.1), gs::Error);
+}
+
 TEST(Trapezoid, RejectsInvalidLimits) {
   EXPECT_THROW(gs::trapezoid(1.0, 0.0, 1.0), gs::Error);
   EXPECT_THROW(gs::trapezoid(1.0, 1.0, -1.0), gs::Error);
@@ -124,7 +163,8 @@ TEST(Transfer, FlatTerrainIsHorizontalPlusHeightChange) {
   EXPECT_DOUBLE_EQ(tr.climb.distance, 1.0);
   EXPECT_DOUBLE_EQ(tr.descend.distance, 0.0);
   EXPECT_DOUBLE_EQ(tr.distance(), 11.0);
-  EXPECT_DOUBLE_EQ(tr.duration(), gs::trapezoid_time(1, 1, 1) + gs::trapezoid_time(10, 1, 1));
+  EXPECT_DOUBLE_EQ(tr.duration(), gs::trapezoid_time(1, 1, 1, lim.rise_time) + gs::trapezoid_time(10, 1, 1, lim.rise_time));
+  EXPECT_DOUBLE_EQ(tr.duration(), gs::trapezoid_time(1, 1, 1) + gs::trapezoid_time(10, 1, 1) + 2 * gs::kAccelerationRiseTime);
 }
 
 TEST(Transfer, ClimbsOverAnObstacleWithClearance) {

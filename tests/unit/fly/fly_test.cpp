@@ -341,3 +341,52 @@ TEST(Fly, RotorThrustsStayWithinLimitsOnAPlan) {
 }
 
 }  // namespace
+
+namespace limits_test {
+// A route with every kind of leg: horizontal moves of several lengths (short ones stay triangles),
+// a turn back, and a climb over a wall and the descent behind it.
+struct Route {
+  gs::Terrain25D terrain;
+  std::vector<Point3> waypoints;
+};
+Route route() {
+  Route r{gs::testing::flat_terrain(120, 60, 0.5), {}};
+  gs::testing::raise_block(r.terrain, 35, 0, 40, 30, 6.0);
+  r.waypoints = {{5, 10, 3}, {6.2, 10, 3}, {12, 10, 3}, {12, 11, 3}, {30, 11, 3}, {50, 11, 3}, {50, 25, 5}, {5, 25, 3}};
+  return r;
+}
+}  // namespace limits_test
+
+// The mission's max_speed and max_acceleration hold for the flown state, not only for the
+// reference: measured at every physics step, within gs-fly's stated tolerances (docs/flight.md:
+// 2 % for speed, 15 % for acceleration, whose feedback adds to the feed-forward while the tilt
+// catches up), at the bundled maps' limits and the variants'. Without the controller's speed limit
+// the position loop's correction adds to the planned speed.
+TEST(Fly, FlownStateKeepsTheSpeedAndAccelerationLimits) {
+  const auto r = limits_test::route();
+  for (const auto& [speed, acceleration] : std::vector<std::pair<double, double>>{
+           {1, 1}, {0.25, 1}, {0.5, 1}, {2, 1}, {1, 0.5}, {1, 4}, {3, 3}}) {
+    auto m = mission();
+    m.max_speed = speed;
+    m.max_acceleration = acceleration;
+    const auto plan = gs::testing::plan_from_waypoints({r.waypoints}, r.terrain, m);
+    const auto kept = fly_plan(plan, r.terrain, m);
+    FlyOptions loose;
+    loose.keep_limits = false;
+    const auto free = fly_plan(plan, r.terrain, m, loose);
+    std::printf("v %.2f a %.2f: kept %.4f m/s %.4f m/s² (deviation %.4f m, %.2f s); without %.4f m/s %.4f m/s² (%.4f m, %.2f s)\n",
+                speed, acceleration, kept.summary.max_flown_speed, kept.summary.max_flown_acceleration,
+                kept.summary.max_reference_deviation, kept.summary.mission_time, free.summary.max_flown_speed,
+                free.summary.max_flown_acceleration, free.summary.max_reference_deviation, free.summary.mission_time);
+    EXPECT_LE(kept.summary.max_flown_speed, (1 + gs::fly::kSpeedTolerance) * speed) << speed << " " << acceleration;
+    EXPECT_LE(kept.summary.max_flown_acceleration, (1 + gs::fly::kAccelerationTolerance) * acceleration)
+        << speed << " " << acceleration;
+    EXPECT_GT(kept.summary.max_flown_speed, 0.95 * speed);
+    EXPECT_LE(kept.summary.max_flown_speed, free.summary.max_flown_speed);
+    // The protocol's tolerance is kept at every one of these limits.
+    EXPECT_LE(kept.summary.max_reference_deviation, gs::kProtocolTolerance) << speed << " " << acceleration;
+    // The samples of the log agree with the summary.
+    for (const auto& s : kept.samples)
+      EXPECT_LE(std::hypot(s.velocity.x, s.velocity.y, s.velocity.z), kept.summary.max_flown_speed + 1e-12);
+  }
+}
