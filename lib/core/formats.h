@@ -74,6 +74,16 @@ struct ChoiceSetStats {
   double mean_profiles = 0;
 };
 
+// A place where the lines' family is not continuous (a discontinuity of the geodesics that no finer
+// step removes, docs/sweep.md, "Jumps"): the lines were carried across it by `steps` steps of a
+// pointwise blend of the two configurations instead of failing.
+struct MotionJump {
+  int split = 0;    // index into SweepPlan::events
+  int edge = 0;     // the split's edge
+  double size = 0;  // metres: certified Hausdorff distance across the discontinuity
+  int steps = 0;    // blended steps emitted across it
+};
+
 struct SweepPlan {
   std::string method;      // "choice-set" | "exact" | "given"
   int root = 0;
@@ -85,6 +95,7 @@ struct SweepPlan {
   int team_estimate_adapted = 0;  // ceil(cost_adapted)
   std::vector<ChoiceSetStats> profile_stats;  // empty unless method == "choice-set"
   std::vector<SweepStep> steps;               // L(1..T)
+  std::vector<MotionJump> jumps;              // discontinuities the motion blended across
 };
 
 // ---- gs-poses/1 (gs-cover) --------------------------------------------------------------------

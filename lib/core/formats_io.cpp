@@ -130,6 +130,9 @@ Json sweep_body(const SweepPlan& s) {
     }
     steps.push_back({{"event", step.event}, {"lines", lines}});
   }
+  Json jumps = Json::array();
+  for (const auto& j : s.jumps)
+    jumps.push_back({{"split", j.split}, {"edge", j.edge}, {"size", j.size}, {"steps", j.steps}});
   return {{"method", s.method},
           {"root", s.root},
           {"order", s.order},
@@ -139,7 +142,8 @@ Json sweep_body(const SweepPlan& s) {
           {"team_estimate_adapted", s.team_estimate_adapted},
           {"events", events},
           {"profile_stats", stats},
-          {"steps", steps}};
+          {"steps", steps},
+          {"jumps", jumps}};
 }
 
 SweepPlan read_sweep_body(const JsonView& root) {
@@ -183,6 +187,14 @@ SweepPlan read_sweep_body(const JsonView& root) {
     return step;
   });
   if (s.steps.empty()) root["steps"].fail("must have at least one step");
+  // Written since the motion blends across jumps; an older file has none recorded.
+  if (const auto jumps = root.optional("jumps"))
+    s.jumps = read_array<MotionJump>(*jumps, [events](const JsonView& v) {
+      v.only_keys({"split", "edge", "size", "steps"});
+      return MotionJump{static_cast<int>(v["split"].integer_in(0, static_cast<long long>(events) - 1)),
+                        static_cast<int>(v["edge"].integer_in(0, 1 << 30)), v["size"].non_negative(),
+                        static_cast<int>(v["steps"].integer_in(1, 1 << 30))};
+    });
   return s;
 }
 
@@ -433,7 +445,7 @@ SimplePolygon read_simple_file(const std::string& path) {
 SweepPlan read_sweep_file(const std::string& path) {
   return read_file_of_kind(path, "sweep", [](const JsonView& r) {
     r.only_keys({GS_ENVELOPE_KEYS, "method", "root", "order", "cost_2d", "cost_adapted", "team_estimate_2d",
-                 "team_estimate_adapted", "events", "profile_stats", "steps", "stats"});
+                 "team_estimate_adapted", "events", "profile_stats", "steps", "jumps", "stats"});
     return read_sweep_body(r);
   });
 }

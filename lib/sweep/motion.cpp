@@ -13,6 +13,11 @@
 namespace gs::sweep {
 namespace {
 
+// What a user can change when the geodesics of the bridged polygon are inconsistent somewhere
+// (an internal failure: it names the parameter, as every failure must).
+constexpr const char* kSimplifyHint =
+    "; a larger epsilon or min_hole_area simplifies the polygon there (gs-simplify), which usually avoids it";
+
 Polyline reversed(Polyline l) {
   std::reverse(l.begin(), l.end());
   return l;
@@ -45,13 +50,73 @@ double step_distance(const std::vector<Polyline>& a, const std::vector<Polyline>
   return worst;
 }
 
+// Corresponding points of two polylines: each at the same fraction of its own length, at every
+// vertex of either. Between two of them both polylines are straight, so a pointwise blend of the
+// two is determined by these pairs, and so is the largest distance between corresponding points.
+std::vector<std::pair<Point2, Point2>> correspondence(const Polyline& a, const Polyline& b) {
+  auto fractions = [](const Polyline& l) {
+    std::vector<double> f{0.0};
+    const double total = polyline_length(l);
+    double s = 0;
+    for (size_t i = 0; i + 1 < l.size(); ++i) {
+      s += distance_between(l[i], l[i + 1]);
+      if (total > 0) f.push_back(s / total);
+    }
+    return f;
+  };
+  std::vector<double> all = fractions(a), fb = fractions(b);
+  all.insert(all.end(), fb.begin(), fb.end());
+  all.push_back(1.0);
+  std::sort(all.begin(), all.end());
+  all.erase(std::unique(all.begin(), all.end()), all.end());
+  const double la = polyline_length(a), lb = polyline_length(b);
+  std::vector<std::pair<Point2, Point2>> pairs;
+  for (double f : all) pairs.emplace_back(along(a, f * la), along(b, f * lb));
+  return pairs;
+}
+
+// Carries the lines across a discontinuity of their family: k steps of the pointwise blend
+// (1 − s) from + s to over the correspondence above, s = 1/k … 1. Corresponding points move by
+// at most D/k per step (D their largest distance), which bounds the Hausdorff distance between
+// consecutive configurations, so k = ⌈D / target⌉ steps keep every step within the line step.
+// The blend has the same ends as the two configurations when they share them; in between it may
+// cross what the polygon excludes (a hole, a wall), which blocks contamination as the line would.
+std::vector<std::vector<Polyline>> blend_across(const std::vector<Polyline>& from, const std::vector<Polyline>& to,
+                                                double target) {
+  std::vector<std::vector<std::pair<Point2, Point2>>> pairs;
+  double widest = 0;
+  for (size_t i = 0; i < from.size(); ++i) {
+    pairs.push_back(correspondence(from[i], to[i]));
+    for (const auto& [p, q] : pairs.back()) widest = std::max(widest, distance_between(p, q));
+  }
+  const int k = std::max(1, static_cast<int>(std::ceil(widest / target)));
+  std::vector<std::vector<Polyline>> out;
+  for (int j = 1; j < k; ++j) {
+    const double s = static_cast<double>(j) / k;
+    std::vector<Polyline> lines;
+    for (const auto& line_pairs : pairs) {
+      Polyline l;
+      for (const auto& [p, q] : line_pairs) {
+        const Point2 x = lerp(p, q, s);
+        if (l.empty() || x != l.back()) l.push_back(x);
+      }
+      lines.push_back(std::move(l));
+    }
+    out.push_back(std::move(lines));
+  }
+  out.push_back(to);
+  return out;
+}
+
 // Samples the family at 0 = t_0 < t_1 < … < t_m = 1 so that the *certified* Hausdorff distance
 // between corresponding lines of neighbours is at most delta (which bounds the distance between
 // whole configurations: lines that do not move are shared). The step length adapts to the
 // distance actually measured, so a line that moves by D metres takes about D / (0.75 delta)
-// steps. A family that is not continuous cannot be sampled: the step shrinks below 1e-12 and
-// the motion fails loudly instead of emitting a jump.
-std::vector<std::vector<Polyline>> discretise(const Family& family, double delta, const std::string& where) {
+// steps. Where the family is not continuous the step shrinks below 1e-12 without the distance
+// falling: the lines are then blended across the jump (blend_across) and the jump recorded in
+// `jumps`, instead of emitting it.
+std::vector<std::vector<Polyline>> discretise(const Family& family, double delta, const MotionJump& place,
+                                              std::vector<MotionJump>& jumps) {
   std::vector<std::vector<Polyline>> out{family(0)};
   const double tolerance = 0.02 * delta, target = 0.75 * delta;
   double t = 0, dt = 1;
@@ -60,13 +125,22 @@ std::vector<std::vector<Polyline>> discretise(const Family& family, double delta
     std::vector<Polyline> lines = family(next);
     const double h = step_distance(out.back(), lines, tolerance);
     if (h > delta) {
-      if (next - t < 1e-12)
-        // A jump no finer step removes: the family is not continuous there. What the user can
-        // change is the line step (a jump within it is one step) or the polygon's detail.
-        throw Error("sweep motion: the lines of " + where + " jump by " + shortest(h) + " m at t = " +
-                    shortest(t) + ", more than line_step " + shortest(delta) + " m allows; give line_step " +
-                    shortest(std::ceil(h * 10) / 10) + " m or more, or a larger epsilon to simplify the polygon there");
-      dt = (next - t) * std::clamp(target / h, 0.05, 0.5);
+      if (next - t >= 1e-12) {
+        dt = (next - t) * std::clamp(target / h, 0.05, 0.5);
+        continue;
+      }
+      auto across = blend_across(out.back(), lines, target);
+      // The blend's bound is exact for corresponding points; check the certified distance too.
+      for (size_t k = 0; k < across.size(); ++k)
+        if (step_distance(k == 0 ? out.back() : across[k - 1], across[k], tolerance) > delta)
+          throw Error("sweep motion: split " + std::to_string(place.split) + " (edge " + std::to_string(place.edge) +
+                      "): the lines jump by " + shortest(h) + " m at t = " + shortest(t) +
+                      " and a blend across the jump does not keep line_step " + shortest(delta) +
+                      " m; give a larger epsilon to simplify the polygon there");
+      jumps.push_back({place.split, place.edge, h, static_cast<int>(across.size())});
+      for (auto& c : across) out.push_back(std::move(c));
+      t = next;
+      dt = 1e-6;
       continue;
     }
     out.push_back(std::move(lines));
@@ -94,7 +168,9 @@ double snap_to_corner(double t) {
 
 std::vector<SweepStep> sweep_motion(const CostModel& costs, const std::vector<BridgeGuard>& bridges, int root,
                                     const std::vector<SplitEvent>& events, double delta,
-                                    const ProgressSink& progress) {
+                                    const ProgressSink& progress, std::vector<MotionJump>* jumps) {
+  std::vector<MotionJump> unrecorded;
+  std::vector<MotionJump>& jumped = jumps ? *jumps : unrecorded;
   const Geodesic& geo = costs.geodesic();
   std::vector<SweepStep> steps;
   // Waiting lines, one per gap that has a line, keyed by the gap's first edge.
@@ -126,7 +202,7 @@ std::vector<SweepStep> sweep_motion(const CostModel& costs, const std::vector<Br
   auto path = [&](int from, const Site& s, const char* what) {
     Polyline l = geo.path_to(from, s);
     if (l.empty())
-      throw Error(std::string("sweep motion: no path from edge ") + std::to_string(from) + " to " + what);
+      throw Error(std::string("sweep motion: no path from edge ") + std::to_string(from) + " to " + what + kSimplifyHint);
     return l;
   };
   for (size_t ei = 0; ei < events.size(); ++ei) {
@@ -134,6 +210,7 @@ std::vector<SweepStep> sweep_motion(const CostModel& costs, const std::vector<Br
     const SplitEvent& e = events[ei];
     const int a = e.left, b = e.right, o = e.edge;
     const std::string where = "split " + std::to_string(ei) + " (edge " + std::to_string(o) + ")";
+    const MotionJump place{static_cast<int>(ei), o, 0.0, 0};
     open_guards(o);
     // A split point within rounding of a corner of e_o is that corner: as a point of the edge it
     // would only be checked against the edge's half-plane, and next to a bridged corner the other
@@ -179,7 +256,7 @@ std::vector<SweepStep> sweep_motion(const CostModel& costs, const std::vector<Br
       } else {
         const Point2 q0 = start.size() == 1 ? start[0] : along(start, 0.5 * polyline_length(start));
         track = geo.path_between_points(geo.locate(q0), ps);
-        if (track.empty()) throw Error("sweep motion: " + where + ": the split point is not reachable");
+        if (track.empty()) throw Error("sweep motion: " + where + ": the split point is not reachable" + kSimplifyHint);
       }
     }
     const double track_len = polyline_length(track);
@@ -195,7 +272,7 @@ std::vector<SweepStep> sweep_motion(const CostModel& costs, const std::vector<Br
       if (t >= 1 || track_len == 0) return {through(ps)};
       return {through(geo.locate(along(track, t * track_len)))};
     };
-    emit_all(static_cast<int>(ei), discretise(pushing, delta, where));
+    emit_all(static_cast<int>(ei), discretise(pushing, delta, place, jumped));
     // Relax: the two halves slide their ends along e_o from p to where shortest(e_a, e_o) and
     // shortest(e_o, e_b) touch it. A half whose gap is empty (e_a next to e_o) shrinks into the
     // shared corner and is then dropped: a zero-length line guards nothing.
@@ -205,13 +282,13 @@ std::vector<SweepStep> sweep_motion(const CostModel& costs, const std::vector<Br
       const double sa = t >= 1 ? ta : tp + t * (ta - tp), sb = t >= 1 ? tb : tp + t * (tb - tp);
       return {path(a, geo.edge_site(o, sa), "the split edge"), reversed(path(b, geo.edge_site(o, sb), "the split edge"))};
     };
-    auto relax = discretise(relaxing, delta, where);
+    auto relax = discretise(relaxing, delta, place, jumped);
     emit_all(static_cast<int>(ei), relax);
     const bool left_gap = geo.wrap(a + 1) != o, right_gap = geo.wrap(o + 1) != b;
     const Polyline &la = relax.back()[0], &lb = relax.back()[1];
     for (const auto* l : {&la, &lb})
       if ((l == &la ? !left_gap : !right_gap) && polyline_length(*l) > 1e-9 * (1 + polyline_length(start)))
-        throw Error("sweep motion: " + where + ": a line of an empty gap does not vanish");
+        throw Error("sweep motion: " + where + ": a line of an empty gap does not vanish" + kSimplifyHint);
     if (left_gap) waiting[a] = la;
     if (right_gap) waiting[o] = lb;
     reached[o] = 1;

@@ -17,9 +17,11 @@ double polyline_length(const Polyline& l);
 // Other lines wait. Consecutive configurations of the moving line are within `delta`.
 // Every step of an event also holds, as guard lines, the bridges with exactly one side reached
 // before or after the event (the rule of the adapted cost, evaluate.h).
-// `progress` is told the split events done.
+// `progress` is told the split events done. Where a family of lines is not continuous (a jump no
+// finer step removes), the lines are blended across it in steps within `delta` and the jump is
+// appended to `jumps` (docs/sweep.md, "Jumps").
 std::vector<SweepStep> sweep_motion(const CostModel& costs, const std::vector<BridgeGuard>& bridges, int root,
                                     const std::vector<SplitEvent>& events, double delta,
-                                    const ProgressSink& progress = {});
+                                    const ProgressSink& progress = {}, std::vector<MotionJump>* jumps = nullptr);
 
 }  // namespace gs::sweep

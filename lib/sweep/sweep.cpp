@@ -76,7 +76,7 @@ SweepPlan plan_sweep(const BridgedPolygon& polygon, const SweepOptions& options)
   plan.team_estimate_adapted = team_size(ev.cost_adapted);
   if (options.motion) {
     plan.steps = sweep_motion(costs, bridges, plan.root, ev.events, options.delta,
-                              progress_part(options.progress, search_share, 1));
+                              progress_part(options.progress, search_share, 1), &plan.jumps);
     for (auto& step : plan.steps)
       for (auto& line : step.lines)
         for (auto& p : line.points) p = Point2(p.x() + origin.x(), p.y() + origin.y());

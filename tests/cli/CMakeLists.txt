@@ -70,6 +70,25 @@ foreach(case "city;0.15;1;2;3;4" "city;1.5;5;6;7" "forest;0.15;1;2;3;4" "forest;
   set_tests_properties(terrains_${kind}_${res} PROPERTIES LABELS "pipeline;terrains" TIMEOUT 1800)
 endforeach()
 
+# Freiburg's plan flown again at the two timings that broke an earlier plan (0.5 m/s, where the
+# issue saw a gap open at t = 6629 s, and 4 m/s², where the UAVs overshot the protocol's
+# tolerance): verified and within the limits. Its plan is not certified (docs/RESULTS.md), so this
+# is evidence for these timings, not a proof for all; the other three variants were flown once and
+# are in docs/RESULTS.md (each takes minutes here). Labelled full-size, like Freiburg's pipeline.
+add_test(NAME variants_freiburg
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/variants_test.sh ${PROJECT_SOURCE_DIR} ${GS_BIN}
+                 ${CMAKE_BINARY_DIR}/pipeline ${CMAKE_BINARY_DIR}/variants freiburg --max-speed=0.5
+                 --max-acceleration=4)
+set_tests_properties(variants_freiburg PROPERTIES LABELS "pipeline;variants;full-size" TIMEOUT 1800
+                     FIXTURES_REQUIRED pipeline_freiburg)
+
+# A map whose sweep lines jump (a discontinuity of the geodesics): blended across, certified and
+# verified (sweep_jump_test.sh). Labelled terrains, like the seeded maps it comes from.
+add_test(NAME sweep_jump_forest_1m
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/sweep_jump_test.sh ${PROJECT_SOURCE_DIR} ${GS_BIN}
+                 ${CMAKE_BINARY_DIR}/sweep-jump)
+set_tests_properties(sweep_jump_forest_1m PROPERTIES LABELS "pipeline;terrains" TIMEOUT 1200)
+
 # The whole chain on Freiburg, the real map: outputs validated, the guarantee verified by replay of
 # the flight log. No golden files (the data is not bundled). Labelled full-size: the sanitizer run
 # of scripts/test leaves it out (it would take most of the CI's time there).

@@ -1,4 +1,6 @@
 // gs-sweep: bridged polygon → least-cost order of sweep-line splits and the moving lines L(1..T).
+#include <cmath>
+
 #include "core/cli.h"
 #include "core/error.h"
 #include "core/formats_io.h"
@@ -83,6 +85,10 @@ int main(int argc, char** argv) {
         gs::Json doc = gs::make_document("sweep", ctx.tool(), params, inputs);
         gs::append_body(doc, gs::sweep_body(plan));
         gs::write_file_atomically(opt.output, gs::dump_json(doc));
+        for (const auto& j : plan.jumps)
+          ctx.log("split " + std::to_string(j.split) + " (edge " + std::to_string(j.edge) + "): the lines' family jumps by " +
+                  gs::shortest(std::round(j.size * 100) / 100) + " m (a discontinuity of the geodesics); carried across it in " +
+                  std::to_string(j.steps) + " blended steps");
         ctx.log("cost " + gs::shortest(plan.cost_2d) + " (2D), " + gs::shortest(plan.cost_adapted) +
                 " with bridges; " + std::to_string(plan.steps.size()) + " steps");
       });
