@@ -1,4 +1,6 @@
 // gs-assign: poses per step → which UAV flies to which pose (Hungarian method on travel time).
+#include <cmath>
+
 #include "assign/assign.h"
 #include "core/cli.h"
 #include "core/formats_io.h"
@@ -50,7 +52,7 @@ int main(int argc, char** argv) {
         gs::append_body(doc, gs::plan_body(plan));
         gs::write_file_atomically(opt.output, gs::dump_json(doc));
         std::string line = std::to_string(plan.team_size) + " UAVs, planned mission time " +
-                           gs::shortest(plan.planned_mission_time) + " s";
+                           gs::shortest(std::round(plan.planned_mission_time * 10) / 10) + " s";
         if (const auto& c = plan.certificate)
           line += "; " + std::to_string(c->certified) + " of " + std::to_string(c->transitions) +
                   " transitions certified (" + std::to_string(c->repaired) + " by splitting their departure phases)";
