@@ -103,6 +103,9 @@ struct SweepPlan {
 struct Pose {
   Point3 position;  // z = terrain height + flight height above ground
   int line = 0;     // index into SweepStep::lines of the same step
+  // Which rule of gs-cover placed it (docs/cover.md, "Which rule placed each pose"): "line",
+  // "beside", "swept", "unseen" or "door"; empty when not recorded (a file of an older version).
+  std::string rule;
 };
 
 struct PoseStep {

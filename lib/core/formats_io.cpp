@@ -206,7 +206,11 @@ Json steps_json(const std::vector<PoseStep>& pose_steps) {
   Json steps = Json::array();
   for (const auto& step : pose_steps) {
     Json poses = Json::array();
-    for (const auto& pose : step.poses) poses.push_back({{"position", to_json(pose.position)}, {"line", pose.line}});
+    for (const auto& pose : step.poses) {
+      Json q = {{"position", to_json(pose.position)}, {"line", pose.line}};
+      if (!pose.rule.empty()) q["rule"] = pose.rule;
+      poses.push_back(std::move(q));
+    }
     steps.push_back({{"poses", poses}});
   }
   return steps;
@@ -217,8 +221,15 @@ std::vector<PoseStep> read_pose_steps(const JsonView& steps) {
     v.only_keys({"poses"});
     PoseStep step;
     step.poses = read_array<Pose>(v["poses"], [](const JsonView& q) {
-      q.only_keys({"position", "line"});
-      return Pose{q["position"].point3(), static_cast<int>(q["line"].integer_in(0, 1 << 30))};
+      q.only_keys({"position", "line", "rule"});
+      Pose pose{q["position"].point3(), static_cast<int>(q["line"].integer_in(0, 1 << 30)), {}};
+      if (const auto rule = q.optional("rule")) {
+        pose.rule = rule->string();
+        if (pose.rule != "line" && pose.rule != "beside" && pose.rule != "swept" && pose.rule != "unseen" &&
+            pose.rule != "door")
+          rule->fail("must be one of line, beside, swept, unseen, door");
+      }
+      return pose;
     });
     return step;
   });

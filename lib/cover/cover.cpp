@@ -210,7 +210,8 @@ void cover_the_rest(const visibility::DetectionSets& sets, const std::vector<Lin
 }  // namespace
 
 std::vector<Cell> cover_line(const visibility::DetectionSets& sets, const std::vector<LineCell>& cells,
-                             const LineCoverParameters& parameters, const std::vector<Cell>& also) {
+                             const LineCoverParameters& parameters, const std::vector<Cell>& also,
+                             size_t* line_poses) {
   const Terrain25D& terrain = sets.terrain();
   const double range = sets.sensor().sensor_range;
   const double reach = std::max(0.0, range - parameters.margin) / terrain.geo.resolution;
@@ -265,6 +266,7 @@ std::vector<Cell> cover_line(const visibility::DetectionSets& sets, const std::v
     s = next_start(best_end);
   }
 
+  if (line_poses) *line_poses = poses.size();
   // 2. The cells beside the line (the band, `also`) that those poses leave unseen: greedy set
   // cover. Candidates are the line's cells and the unseen cells themselves; each round takes the
   // one that sees most of what is left (ties: the first in that order).
@@ -374,13 +376,15 @@ PoseSet cover_once(const visibility::DetectionSets& sets, const SweepPlan& sweep
   PoseSet result;
   result.steps.resize(steps);
   std::vector<std::vector<Cell>> chosen(steps);
-  auto add_pose = [&](size_t t, const Cell& c, size_t l) {
+  // A cell chosen twice in a step is one pose, recorded with the rule that placed it first.
+  auto add_pose = [&](size_t t, const Cell& c, size_t l, const char* rule) {
     if (std::find(chosen[t].begin(), chosen[t].end(), c) != chosen[t].end()) return;
     chosen[t].push_back(c);
     const Point2 centre = terrain.geo.cell_centre(c);
     result.steps[t].poses.push_back(
         {{centre.x(), centre.y(), static_cast<double>(terrain.height[c]) + sets.sensor().flight_height},
-         static_cast<int>(l)});
+         static_cast<int>(l),
+         rule});
   };
   // 1. Each line with its band and what its ends passed over.
   for_each_step(steps, threads, cover_done, [&](size_t t) {
@@ -389,8 +393,10 @@ PoseSet cover_once(const visibility::DetectionSets& sets, const SweepPlan& sweep
     for (size_t l = 0; l < lines[t].size(); ++l) {
       const auto& cells = lines[t][l];
       if (!posed[t][l]) continue;
-      for (const Cell& c : cover_line(sets, cells, options.line, swept_by_ends(cells, previous, terrain, options.swept_ends)))
-        add_pose(t, c, l);
+      size_t on_line = 0;
+      const std::vector<Cell> placed =
+          cover_line(sets, cells, options.line, swept_by_ends(cells, previous, terrain, options.swept_ends), &on_line);
+      for (size_t k = 0; k < placed.size(); ++k) add_pose(t, placed[k], l, k < on_line ? "line" : "beside");
     }
   });
   // 3. What each line passed over since the step before and the step's poses leave unseen, except
@@ -437,7 +443,7 @@ PoseSet cover_once(const visibility::DetectionSets& sets, const SweepPlan& sweep
       }
     });
     for (size_t t = 0; t < steps; ++t)
-      for (const auto& [c, l] : extra[t]) add_pose(t, c, l);
+      for (const auto& [c, l] : extra[t]) add_pose(t, c, l, "swept");
   }
   // 4. Cells of E that no pose of any step sees: cells that no line passes (between the simplified
   // polygon's edge and the real wall, beside a bridge). Never seen, they stay contaminated and
@@ -472,7 +478,7 @@ PoseSet cover_once(const visibility::DetectionSets& sets, const SweepPlan& sweep
     for (auto& [where, cells] : orphans) {
       std::vector<Cell> more;
       cover_the_rest(sets, lines[where.first][where.second], std::move(cells), more);
-      for (const Cell& c : more) add_pose(where.first, c, where.second);
+      for (const Cell& c : more) add_pose(where.first, c, where.second, "unseen");
     }
   }
   // 5. The invariant (cover/invariant.h): what the lines have cleared stays clear in the
@@ -500,7 +506,7 @@ PoseSet cover_once(const visibility::DetectionSets& sets, const SweepPlan& sweep
               nearest = l;
             }
           }
-        add_pose(t, c, nearest);
+        add_pose(t, c, nearest, "door");
       }
     }
   }

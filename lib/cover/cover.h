@@ -172,8 +172,11 @@ std::vector<Cell> swept_by_ends(const std::vector<LineCell>& cells, const std::v
 
 // The greedy cover of one rasterised line: the chosen UAV cells in the order they were placed.
 // `also` are further cells that must be seen (swept_by_ends), covered like the band.
+// `line_poses`, when given, receives how many of the returned cells part 1 (the line itself) placed:
+// they come first, the cells beside it after.
 std::vector<Cell> cover_line(const visibility::DetectionSets& sets, const std::vector<LineCell>& cells,
-                             const LineCoverParameters& parameters, const std::vector<Cell>& also = {});
+                             const LineCoverParameters& parameters, const std::vector<Cell>& also = {},
+                             size_t* line_poses = nullptr);
 std::vector<Cell> cover_line(const visibility::DetectionSets& sets, const std::vector<LineCell>& cells);
 
 // Poses covering every line of every step of `sweep`, with with_mission(options, mission).

@@ -20,6 +20,15 @@ v = json.load(open(sys.argv[1]))
 assert v["guarantee"], "guarantee not held"
 PY
 /usr/bin/python3 tests/cli/check_flight_limits.py "$out/flight.json" "$out/flight.csv"
+# Which rule placed each pose: every pose of every cover records one.
+/usr/bin/python3 scripts/pose-rules "$out/poses.json" --sweep "$out/sweep.json"
+/usr/bin/python3 - "$out/poses.json" <<'PY'
+import json, sys
+doc = json.load(open(sys.argv[1]))
+covers = [doc["steps"]] + [c["steps"] for c in doc["cover"]["candidates"] if c.get("steps")]
+missing = sum(1 for steps in covers for s in steps for p in s["poses"] if "rule" not in p)
+assert missing == 0, f"{missing} poses without the rule that placed them"
+PY
 if [ "$golden" = --no-golden ]; then
   exit 0
 elif [ -d "tests/golden/$map" ]; then

@@ -226,9 +226,9 @@ TEST(AssignPlan, EachStepMinimisesTotalTravelTime) {
 TEST(AssignPlan, DefaultLaunchIsTheFirstStep) {
   gs::PoseSet poses;
   poses.steps.resize(3);
-  poses.steps[0].poses = {{Point3{5, 5, 6}, 0}};
-  poses.steps[1].poses = {{Point3{5, 8, 6}, 0}, {Point3{9, 5, 6}, 0}, {Point3{5, 5, 6}, 0}};
-  poses.steps[2].poses = {{Point3{20, 8, 6}, 0}};
+  poses.steps[0].poses = {{Point3{5, 5, 6}, 0, {}}};
+  poses.steps[1].poses = {{Point3{5, 8, 6}, 0, {}}, {Point3{9, 5, 6}, 0, {}}, {Point3{5, 5, 6}, 0, {}}};
+  poses.steps[2].poses = {{Point3{20, 8, 6}, 0, {}}};
   poses.team_size = 3;
   const auto terrain = gs::testing::flat_terrain(60, 60, 0.5);
   const auto plan = assign_plan(poses, terrain, test_mission(), uncertified());
@@ -278,8 +278,8 @@ TEST(AssignPlan, PrefersTheUavThatNeedNotClimb) {
   gs::testing::raise_block(terrain, 19, 0, 21, 10, 20.0);
   gs::PoseSet poses;
   poses.steps.resize(2);
-  poses.steps[0].poses = {{Point3{10, 5, 6}, 0}, {Point3{23, 5, 6}, 0}};
-  poses.steps[1].poses = {{Point3{33, 5, 6}, 0}};
+  poses.steps[0].poses = {{Point3{10, 5, 6}, 0, {}}, {Point3{23, 5, 6}, 0, {}}};
+  poses.steps[1].poses = {{Point3{33, 5, 6}, 0, {}}};
   const auto plan = assign_plan(poses, terrain, test_mission(), uncertified());
   EXPECT_EQ(plan.uavs[1].pose[1], 0);
   EXPECT_EQ(plan.uavs[0].pose[1], -1);
@@ -289,10 +289,10 @@ TEST(AssignPlan, IsDeterministicWithTies) {
   // Every UAV starts at the same place, so many assignments tie.
   gs::PoseSet poses;
   poses.steps.resize(4);
-  poses.steps[0].poses = {{Point3{10, 10, 6}, 0}};
-  poses.steps[1].poses = {{Point3{12, 10, 6}, 0}, {Point3{8, 10, 6}, 0}, {Point3{10, 12, 6}, 0},
-                          {Point3{10, 8, 6}, 0}};
-  poses.steps[2].poses = {{Point3{10, 10, 6}, 0}, {Point3{10, 10, 6}, 0}};
+  poses.steps[0].poses = {{Point3{10, 10, 6}, 0, {}}};
+  poses.steps[1].poses = {{Point3{12, 10, 6}, 0, {}}, {Point3{8, 10, 6}, 0, {}}, {Point3{10, 12, 6}, 0, {}},
+                          {Point3{10, 8, 6}, 0, {}}};
+  poses.steps[2].poses = {{Point3{10, 10, 6}, 0, {}}, {Point3{10, 10, 6}, 0, {}}};
   poses.steps[3].poses = poses.steps[1].poses;
   const auto terrain = gs::testing::flat_terrain(40, 40, 0.5);
   const auto a = assign_plan(poses, terrain, test_mission(), uncertified());
@@ -311,8 +311,8 @@ TEST(AssignPlan, IsDeterministicWithTies) {
 TEST(AssignPlan, StepsWithoutPosesHold) {
   gs::PoseSet poses;
   poses.steps.resize(3);
-  poses.steps[0].poses = {{Point3{4, 4, 6}, 0}, {Point3{6, 4, 6}, 0}};
-  poses.steps[2].poses = {{Point3{4, 9, 6}, 0}};
+  poses.steps[0].poses = {{Point3{4, 4, 6}, 0, {}}, {Point3{6, 4, 6}, 0, {}}};
+  poses.steps[2].poses = {{Point3{4, 9, 6}, 0, {}}};
   const auto terrain = gs::testing::flat_terrain(40, 40, 0.5);
   const auto plan = assign_plan(poses, terrain, test_mission(), uncertified());
   check_invariants(poses, plan, terrain, test_mission(), true);
@@ -334,7 +334,7 @@ TEST(AssignPlan, RejectsBadInput) {
   EXPECT_THROW(assign_plan(poses, terrain, m, uncertified()), gs::Error);
   gs::PoseSet late;
   late.steps.resize(2);
-  late.steps[1].poses = {{Point3{1, 1, 6}, 0}};
+  late.steps[1].poses = {{Point3{1, 1, 6}, 0, {}}};
   EXPECT_THROW(assign_plan(late, terrain, test_mission(), uncertified()), gs::Error);
 }
 
