@@ -408,6 +408,9 @@ FlightSummary read_flight_body(const JsonView& root) {
   const JsonView sep = root["min_separation"];
   f.min_separation = sep.raw().is_null() ? std::numeric_limits<double>::infinity() : sep.non_negative();
   f.max_reference_deviation = root["max_reference_deviation"].non_negative();
+  // A flight file of an older gs-fly lacks the flown extremes: say what to do, not only what is missing.
+  if (!root.optional("max_flown_speed") || !root.optional("max_flown_acceleration"))
+    root.fail("no max_flown_speed and max_flown_acceleration: written by an older gs-fly; fly the plan again");
   f.max_flown_speed = root["max_flown_speed"].non_negative();
   f.max_flown_acceleration = root["max_flown_acceleration"].non_negative();
   auto uavs = root["uavs"];
