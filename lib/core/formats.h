@@ -115,9 +115,17 @@ struct PoseStep {
 // One way gs-cover placed the poses, with the team it needs and the cells of E its discrete plan
 // leaves contaminated at the end (docs/cover.md, "Two covers").
 struct CoverCandidate {
-  std::string method;  // "invariant" | "passes"
+  std::string method;  // "invariant" | "passes", either with "-exact" (exact set covers)
   int team_size = 0;
   size_t cells_left = 0;
+  // What its set covers came to (cover/set_cover.h), summed over their instances (all zero when
+  // not recorded: a file of an older version).
+  struct SetCovers {
+    size_t instances = 0;     // set-cover problems solved (each line's rest, each step's doors, ...)
+    size_t optimal = 0;       // of them, proven minimum
+    size_t greedy_poses = 0;  // poses the greedy covers of the same instances take
+    size_t poses = 0;         // poses taken
+  } set_cover;
   std::vector<PoseStep> steps;  // its poses; empty for the one PoseSet::steps holds
 };
 
@@ -126,6 +134,10 @@ struct PoseSet {
   int team_size = 0;  // max over steps of poses.size()
   std::string method;                      // the candidate `steps` holds ("" when not recorded)
   std::vector<CoverCandidate> candidates;  // every candidate placed, that one included
+  // How the set covers were solved: "greedy" or "exact" with its node limit per instance ("" when
+  // not recorded).
+  std::string set_cover;
+  size_t set_cover_node_limit = 0;
 };
 
 // `poses` with the candidate named `method` as its steps (gs-assign keeps the candidate whose plan

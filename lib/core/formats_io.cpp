@@ -262,10 +262,20 @@ Json poses_body(const PoseSet& p) {
     Json candidates = Json::array();
     for (const auto& c : p.candidates) {
       Json candidate = {{"method", c.method}, {"team_size", c.team_size}, {"cells_left", c.cells_left}};
+      if (!p.set_cover.empty())
+        candidate["set_cover"] = {{"instances", c.set_cover.instances},
+                                  {"optimal", c.set_cover.optimal},
+                                  {"greedy_poses", c.set_cover.greedy_poses},
+                                  {"poses", c.set_cover.poses}};
       if (!c.steps.empty()) candidate["steps"] = steps_json(c.steps);
       candidates.push_back(candidate);
     }
     body["cover"] = {{"method", p.method}, {"candidates", candidates}};
+    if (!p.set_cover.empty()) {
+      Json solver = {{"method", p.set_cover}};
+      if (p.set_cover == "exact") solver["node_limit"] = p.set_cover_node_limit;
+      body["cover"]["set_cover"] = solver;
+    }
   }
   return body;
 }
@@ -275,12 +285,29 @@ PoseSet read_poses_body(const JsonView& root) {
   p.team_size = static_cast<int>(root["team_size"].integer_in(0, 1 << 20));
   p.steps = read_pose_steps(root["steps"]);
   if (auto cover = root.optional("cover")) {
-    cover->only_keys({"method", "candidates"});
+    cover->only_keys({"method", "candidates", "set_cover"});
     p.method = (*cover)["method"].string();
+    if (auto solver = cover->optional("set_cover")) {
+      solver->only_keys({"method", "node_limit"});
+      p.set_cover = (*solver)["method"].string();
+      if (p.set_cover == "exact")
+        p.set_cover_node_limit = static_cast<size_t>((*solver)["node_limit"].integer_in(0, int64_t{1} << 40));
+      else if (p.set_cover != "greedy")
+        (*solver)["method"].fail("must be greedy or exact");
+    }
     p.candidates = read_array<CoverCandidate>((*cover)["candidates"], [](const JsonView& c) {
-      c.only_keys({"method", "team_size", "cells_left", "steps"});
+      c.only_keys({"method", "team_size", "cells_left", "set_cover", "steps"});
       CoverCandidate candidate{c["method"].string(), static_cast<int>(c["team_size"].integer_in(0, 1 << 20)),
-                               static_cast<size_t>(c["cells_left"].integer_in(0, int64_t{1} << 40)), {}};
+                               static_cast<size_t>(c["cells_left"].integer_in(0, int64_t{1} << 40)), {}, {}};
+      if (auto tally = c.optional("set_cover")) {
+        tally->only_keys({"instances", "optimal", "greedy_poses", "poses"});
+        auto count = [&](const char* key) {
+          return static_cast<size_t>((*tally)[key].integer_in(0, int64_t{1} << 40));
+        };
+        candidate.set_cover = {count("instances"), count("optimal"), count("greedy_poses"), count("poses")};
+        if (candidate.set_cover.optimal > candidate.set_cover.instances)
+          (*tally)["optimal"].fail("is more than the instances");
+      }
       if (auto steps = c.optional("steps")) {
         candidate.steps = read_pose_steps(*steps);
         if (most_poses(candidate.steps) != candidate.team_size)

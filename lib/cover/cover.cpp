@@ -172,11 +172,12 @@ double full_reach2(const visibility::DetectionSets& sets) {
   return std::pow(sets.sensor().sensor_range / sets.terrain().geo.resolution, 2) + 1e-9;
 }
 
-// Greedy set cover of `unseen` at the full sensor range, adding to `poses`. Candidates are the
-// line's cells and the unseen cells themselves; each round takes the one that sees most of what is
-// left (ties: the first in that order).
+// Set cover of `unseen` at the full sensor range (cover/set_cover.h: greedy, or exact from the
+// greedy start), adding to `poses`. Candidates are the line's cells and the unseen cells
+// themselves, in that order (the greedy rule's ties go to the first).
 void cover_the_rest(const visibility::DetectionSets& sets, const std::vector<LineCell>& cells,
-                    std::vector<Cell> unseen, std::vector<Cell>& poses) {
+                    std::vector<Cell> unseen, std::vector<Cell>& poses, const SetCoverSettings& settings,
+                    SetCoverTally* tally) {
   if (unseen.empty()) return;
   const double full2 = full_reach2(sets);
   std::vector<Cell> candidates;
@@ -185,33 +186,30 @@ void cover_the_rest(const visibility::DetectionSets& sets, const std::vector<Lin
     if (listed.insert({lc.cell.col, lc.cell.row}).second) candidates.push_back(lc.cell);
   for (const Cell& c : unseen)
     if (listed.insert({c.col, c.row}).second) candidates.push_back(c);
-  while (!unseen.empty()) {
-    size_t best_count = 0, best = 0;
-    for (size_t k = 0; k < candidates.size(); ++k) {
-      const Cell& c = candidates[k];
-      const visibility::DetectionSet& d = sets.at(c);
-      size_t count = 0;
-      for (const Cell& u : unseen) count += sees_within(d, full2, c, u) ? 1 : 0;
-      if (count > best_count) {
-        best_count = count;
-        best = k;
-      }
-    }
-    if (best_count == 0)  // an unseen cell is its own candidate and sees itself
-      throw Error("cover: no candidate pose sees cell (" + std::to_string(unseen[0].col) + ", " +
-                  std::to_string(unseen[0].row) + ")");
-    const Cell chosen = candidates[best];
-    const visibility::DetectionSet& d = sets.at(chosen);
-    if (std::find(poses.begin(), poses.end(), chosen) == poses.end()) poses.push_back(chosen);
-    std::erase_if(unseen, [&](const Cell& u) { return sees_within(d, full2, chosen, u); });
+  std::vector<std::vector<uint32_t>> covers(candidates.size());
+  for (size_t k = 0; k < candidates.size(); ++k) {
+    const visibility::DetectionSet& d = sets.at(candidates[k]);
+    for (size_t u = 0; u < unseen.size(); ++u)
+      if (sees_within(d, full2, candidates[k], unseen[u])) covers[k].push_back(static_cast<uint32_t>(u));
   }
+  const SetCoverSolution solution = minimum_set_cover(covers, unseen.size(), settings);
+  if (tally) tally->add(solution);
+  std::vector<uint8_t> seen(unseen.size(), 0);
+  for (size_t k : solution.chosen) {
+    for (uint32_t u : covers[k]) seen[u] = 1;
+    if (std::find(poses.begin(), poses.end(), candidates[k]) == poses.end()) poses.push_back(candidates[k]);
+  }
+  for (size_t u = 0; u < unseen.size(); ++u)
+    if (!seen[u])  // an unseen cell is its own candidate and sees itself
+      throw Error("cover: no candidate pose sees cell (" + std::to_string(unseen[u].col) + ", " +
+                  std::to_string(unseen[u].row) + ")");
 }
 
 }  // namespace
 
 std::vector<Cell> cover_line(const visibility::DetectionSets& sets, const std::vector<LineCell>& cells,
                              const LineCoverParameters& parameters, const std::vector<Cell>& also,
-                             size_t* line_poses) {
+                             size_t* line_poses, const SetCoverSettings& set_cover, SetCoverTally* tally) {
   const Terrain25D& terrain = sets.terrain();
   const double range = sets.sensor().sensor_range;
   const double reach = std::max(0.0, range - parameters.margin) / terrain.geo.resolution;
@@ -286,7 +284,7 @@ std::vector<Cell> cover_line(const visibility::DetectionSets& sets, const std::v
     for (const Cell& p : poses) seen = seen || sees_once(sets.at(p), p, c);
     if (!seen) unseen.push_back(c);
   }
-  cover_the_rest(sets, cells, std::move(unseen), poses);
+  cover_the_rest(sets, cells, std::move(unseen), poses, set_cover, tally);
   return poses;
 }
 
@@ -325,7 +323,26 @@ void for_each_step(size_t steps, int threads, ProgressCounter& done, const Fn& f
 
 namespace {
 
-PoseSet cover_once(const visibility::DetectionSets& sets, const SweepPlan& sweep, const CoverOptions& options) {
+// The line of a step (among those that get poses) whose cells lie nearest to `c` (the first of
+// equals): the line a pose placed for the whole step is recorded with.
+size_t nearest_line(const std::vector<std::vector<LineCell>>& lines, const std::vector<char>& posed, const Cell& c) {
+  size_t nearest = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t l = 0; l < lines.size(); ++l) {
+    if (!posed.empty() && !posed[l]) continue;
+    for (const LineCell& lc : lines[l]) {
+      const double d = std::hypot(lc.cell.col - c.col, lc.cell.row - c.row);
+      if (d < best) {
+        best = d;
+        nearest = l;
+      }
+    }
+  }
+  return nearest;
+}
+
+PoseSet cover_once(const visibility::DetectionSets& sets, const SweepPlan& sweep, const CoverOptions& options,
+                   SetCoverTally& tally) {
   const Terrain25D& terrain = sets.terrain();
   if (!(sets.sensor().sensor_range > 0))
     throw Error("cover: the sensor range must be > 0, got " + fmt(sets.sensor().sensor_range));
@@ -376,6 +393,7 @@ PoseSet cover_once(const visibility::DetectionSets& sets, const SweepPlan& sweep
   PoseSet result;
   result.steps.resize(steps);
   std::vector<std::vector<Cell>> chosen(steps);
+  std::vector<SetCoverTally> step_tally(steps);  // each step's, summed in step order at the end
   // A cell chosen twice in a step is one pose, recorded with the rule that placed it first.
   auto add_pose = [&](size_t t, const Cell& c, size_t l, const char* rule) {
     if (std::find(chosen[t].begin(), chosen[t].end(), c) != chosen[t].end()) return;
@@ -395,7 +413,8 @@ PoseSet cover_once(const visibility::DetectionSets& sets, const SweepPlan& sweep
       if (!posed[t][l]) continue;
       size_t on_line = 0;
       const std::vector<Cell> placed =
-          cover_line(sets, cells, options.line, swept_by_ends(cells, previous, terrain, options.swept_ends), &on_line);
+          cover_line(sets, cells, options.line, swept_by_ends(cells, previous, terrain, options.swept_ends), &on_line,
+                     options.set_cover, &step_tally[t]);
       for (size_t k = 0; k < placed.size(); ++k) add_pose(t, placed[k], l, k < on_line ? "line" : "beside");
     }
   });
@@ -425,21 +444,39 @@ PoseSet cover_once(const visibility::DetectionSets& sets, const SweepPlan& sweep
           if (sees_within(sets.at(p), full2, p, c) && seen_despite_drift(sets, p, c, drift)) return true;
         return false;
       };
+      // Greedy covers each line's cells on their own (the older versions' rule); the exact search
+      // covers the whole step's at once: a pose on one line may see what another line passed over
+      // (the lines of a step meet at split points and bridge ends).
+      std::vector<std::vector<Cell>> unseen(lines[t].size());
+      std::set<std::pair<int, int>> listed;
       for (size_t l = 0; l < lines[t].size(); ++l) {
-        const auto& cells = lines[t][l];
         if (!posed[t][l]) continue;
         std::vector<double> from_old;
-        const std::vector<Cell> swept = swept_by_line(cells, previous, terrain, options.swept_line, &from_old);
-        std::vector<Cell> unseen;
+        const std::vector<Cell> swept = swept_by_line(lines[t][l], previous, terrain, options.swept_line, &from_old);
         for (size_t k = 0; k < swept.size(); ++k) {
           const Cell& c = swept[k];
           if (!traversable(terrain.terrain[c]) || seen_by(chosen[t], c)) continue;
           if (from_old[k] <= beside_old && seen_to_spare_by(chosen[t - 1], c)) continue;
-          unseen.push_back(c);
+          if (!options.set_cover.exact || listed.insert({c.col, c.row}).second) unseen[l].push_back(c);
+        }
+      }
+      if (options.set_cover.exact) {
+        std::vector<Cell> all;
+        std::vector<LineCell> step_cells;
+        for (size_t l = 0; l < lines[t].size(); ++l) {
+          if (!posed[t][l]) continue;
+          all.insert(all.end(), unseen[l].begin(), unseen[l].end());
+          step_cells.insert(step_cells.end(), lines[t][l].begin(), lines[t][l].end());
         }
         std::vector<Cell> more;
-        cover_the_rest(sets, cells, std::move(unseen), more);
-        for (const Cell& c : more) extra[t].push_back({c, l});
+        cover_the_rest(sets, step_cells, std::move(all), more, options.set_cover, &step_tally[t]);
+        for (const Cell& c : more) extra[t].push_back({c, nearest_line(lines[t], posed[t], c)});
+      } else {
+        for (size_t l = 0; l < lines[t].size(); ++l) {
+          std::vector<Cell> more;
+          cover_the_rest(sets, lines[t][l], std::move(unseen[l]), more, options.set_cover, &step_tally[t]);
+          for (const Cell& c : more) extra[t].push_back({c, l});
+        }
       }
     });
     for (size_t t = 0; t < steps; ++t)
@@ -477,7 +514,7 @@ PoseSet cover_once(const visibility::DetectionSets& sets, const SweepPlan& sweep
     }
     for (auto& [where, cells] : orphans) {
       std::vector<Cell> more;
-      cover_the_rest(sets, lines[where.first][where.second], std::move(cells), more);
+      cover_the_rest(sets, lines[where.first][where.second], std::move(cells), more, options.set_cover, &tally);
       for (const Cell& c : more) add_pose(where.first, c, where.second, "unseen");
     }
   }
@@ -492,26 +529,16 @@ PoseSet cover_once(const visibility::DetectionSets& sets, const SweepPlan& sweep
     parameters.pocket_cells = static_cast<size_t>(std::ceil(3.14159265358979 * range_cells * range_cells));
     const Grid<int32_t> cleared = first_cleared_step(terrain, barrier, core, parameters);
     std::vector<std::vector<Cell>> work = chosen;
-    hold_invariant(sets, cleared, barrier, work, kProtocolTolerance);
+    hold_invariant(sets, cleared, barrier, work, kProtocolTolerance, {}, options.set_cover, &tally);
     for (size_t t = 0; t < steps; ++t) {
       for (size_t i = chosen[t].size(); i < work[t].size(); ++i) {
-        const Cell c = work[t][i];
-        size_t nearest = 0;
-        double best = std::numeric_limits<double>::infinity();
-        for (size_t l = 0; l < lines[t].size(); ++l)
-          for (const LineCell& lc : lines[t][l]) {
-            const double d = std::hypot(lc.cell.col - c.col, lc.cell.row - c.row);
-            if (d < best) {
-              best = d;
-              nearest = l;
-            }
-          }
-        add_pose(t, c, nearest, "door");
+        add_pose(t, work[t][i], nearest_line(lines[t], {}, work[t][i]), "door");
       }
     }
   }
   for (const PoseStep& s : result.steps)
     result.team_size = std::max(result.team_size, static_cast<int>(s.poses.size()));
+  for (const SetCoverTally& s : step_tally) tally.add(s);
   report_progress(options.progress, 1, 1);
   return result;
 }
@@ -525,31 +552,97 @@ size_t cells_left(const visibility::DetectionSets& sets, const PoseSet& poses) {
   return cover::cells_left(sets, cells, kProtocolTolerance);
 }
 
+bool same_poses(const std::vector<PoseStep>& a, const std::vector<PoseStep>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t t = 0; t < a.size(); ++t) {
+    if (a[t].poses.size() != b[t].poses.size()) return false;
+    for (size_t i = 0; i < a[t].poses.size(); ++i) {
+      const Pose &p = a[t].poses[i], &q = b[t].poses[i];
+      if (!(p.position == q.position) || p.line != q.line || p.rule != q.rule) return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 PoseSet cover_sweep(const visibility::DetectionSets& sets, const SweepPlan& sweep, const CoverOptions& options) {
-  if (!options.choose) return cover_once(sets, sweep, options);
-  // Two covers (cover.h): the passes, and the line cover held by the invariant alone.
-  CoverOptions passes = options, invariant = options;
-  passes.invariant = false;
-  passes.progress = progress_part(options.progress, 0, 0.5);
-  invariant.invariant = true;
-  invariant.swept_ends = invariant.swept_line = 0;
-  invariant.unseen_cells = false;
-  invariant.progress = progress_part(options.progress, 0.5, 1);
-  PoseSet by_passes = cover_once(sets, sweep, passes);
-  PoseSet by_invariant = cover_once(sets, sweep, invariant);
-  CoverCandidate a{"invariant", by_invariant.team_size, 0, {}};
-  CoverCandidate b{"passes", by_passes.team_size, cells_left(sets, by_passes), {}};
-  // The file's steps: the passes' only where their discrete plan clears E with fewer UAVs (the
-  // invariant's does by construction); the other candidate goes with them, for gs-assign.
-  const bool passes_first = b.cells_left == 0 && b.team_size < a.team_size;
-  PoseSet& kept = passes_first ? by_passes : by_invariant;
-  (passes_first ? a : b).steps = (passes_first ? by_invariant : by_passes).steps;
-  kept.method = passes_first ? "passes" : "invariant";
-  kept.candidates = {a, b};
+  if (!options.choose) {
+    SetCoverTally tally;
+    return cover_once(sets, sweep, options, tally);
+  }
+  // The covers (cover.h): the passes, and the line cover held by the invariant alone, each with
+  // greedy set covers and, unless greedy alone is asked for, with exact ones ("-exact"; left out
+  // where they place the very same poses).
+  // The covers are independent of one another: they run side by side, `options.threads` at a time
+  // (the invariant's repair goes step after step, so one cover alone keeps one core busy).
+  struct Task {
+    bool exact, held;
+  };
+  std::vector<Task> tasks{{false, true}, {false, false}};
+  if (options.set_cover.exact) tasks.insert(tasks.end(), {{true, true}, {true, false}});
+  struct Placed {
+    CoverCandidate candidate;
+    PoseSet poses;
+  };
+  std::vector<Placed> all(tasks.size());
+  // One bar: each cover's share of the work, summed (each advances on its own).
+  std::vector<std::atomic<double>> share(tasks.size());
+  auto sink_of = [&](size_t k) -> ProgressSink {
+    if (!options.progress) return {};
+    return [&, k](size_t done, size_t total) {
+      share[k].store(static_cast<double>(done) / static_cast<double>(total), std::memory_order_relaxed);
+      double sum = 0;
+      for (const auto& f : share) sum += f.load(std::memory_order_relaxed);
+      report_progress(options.progress, static_cast<size_t>(1000 * sum / static_cast<double>(share.size())), 1000);
+    };
+  };
+  const int threads = options.threads > 0 ? options.threads
+                                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const ProgressSink nobody;
+  ProgressCounter unreported(nobody, 0);
+  for_each_step(tasks.size(), threads, unreported, [&](size_t k) {
+    const Task& task = tasks[k];
+    CoverOptions o = options;
+    o.set_cover.exact = task.exact;
+    o.invariant = task.held;
+    if (task.held) {
+      o.swept_ends = o.swept_line = 0;
+      o.unseen_cells = false;
+    }
+    o.progress = sink_of(k);
+    SetCoverTally tally;
+    PoseSet poses = cover_once(sets, sweep, o, tally);
+    const std::string method = std::string(task.held ? "invariant" : "passes") + (task.exact ? "-exact" : "");
+    all[k] = {{method, poses.team_size, task.held ? 0 : cells_left(sets, poses),
+               {tally.instances, tally.optimal, tally.greedy_poses, tally.poses}, {}},
+              std::move(poses)};
+  });
+  // An exact cover that placed the very same poses as its greedy one is left out.
+  std::vector<char> keep(tasks.size(), 1);
+  for (size_t k = 0; k < tasks.size(); ++k)
+    if (tasks[k].exact) keep[k] = !same_poses(all[k - 2].poses.steps, all[k].poses.steps);
+  std::vector<Placed> placed;
+  for (size_t k = 0; k < tasks.size(); ++k)
+    if (keep[k]) placed.push_back(std::move(all[k]));
+  // The file's steps: the candidate with the fewest UAVs among those whose discrete plan clears E
+  // (the invariant's do by construction); ties go to the first (the invariant's, greedy before
+  // exact). The others go with them, for gs-assign.
+  size_t kept = 0;
+  for (size_t k = 1; k < placed.size(); ++k) {
+    const CoverCandidate &c = placed[k].candidate, &best = placed[kept].candidate;
+    if (c.cells_left == 0 && c.team_size < best.team_size) kept = k;
+  }
+  PoseSet out = std::move(placed[kept].poses);
+  out.method = placed[kept].candidate.method;
+  for (size_t k = 0; k < placed.size(); ++k) {
+    if (k != kept) placed[k].candidate.steps = std::move(placed[k].poses.steps);
+    out.candidates.push_back(std::move(placed[k].candidate));
+  }
+  out.set_cover = options.set_cover.exact ? "exact" : "greedy";
+  out.set_cover_node_limit = options.set_cover.exact ? options.set_cover.node_limit : 0;
   report_progress(options.progress, 1, 1);
-  return std::move(kept);
+  return out;
 }
 
 PoseSet cover_sweep(const Terrain25D& terrain, const SweepPlan& sweep, const Mission& mission,

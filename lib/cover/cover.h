@@ -23,12 +23,13 @@
 // advances s: the walk never stalls and nothing is left out — a cell nothing else sees (the bottom
 // of a groove) gets a UAV straight above it. (2) The cells beside the line — the band
 // (LineCoverParameters::band) and what the line's ends passed over since the previous step
-// (swept_by_ends) — that part 1 leaves unseen, by greedy set cover: each round places the
-// candidate (a line cell, or one of those cells itself) that sees most of what is left. They need
+// (swept_by_ends) — that part 1 leaves unseen, by set cover (cover/set_cover.h: the fewest poses,
+// searched from the greedy cover, which each round places the candidate — a line cell, or one of
+// those cells itself — that sees most of what is left). They need
 // to be seen once, not to hold a barrier, so the whole s_range counts for them. That is where
 // 2.5D costs UAVs: a wall foot or a groove the line's own poses cannot look into needs poses of
 // its own. (3) Once every step has its poses: what each whole line passed over since the step
-// before (swept_by_line) and the step's poses leave unseen, again by greedy set cover at full
+// before (swept_by_line) and the step's poses leave unseen, again by set cover at full
 // s_range, added to the step after the poses of parts 1 and 2; cells within the cover margin of the
 // old line that a pose of the step before saw with the margin to spare (seen_despite_drift) are
 // exempt. A cell the line passes between two steps
@@ -50,8 +51,9 @@
 // (5) The invariant (cover/invariant.h): what the lines have cleared stays clear in the discrete
 // model; a step that would let contamination back behind its lines gets poses at the doors.
 // Two covers (CoverOptions::choose, the pipeline's): parts 1–4, and part 1 (without the ends) with
-// part 5 alone; both go into the poses file, and gs-assign keeps the one the certificate prefers
-// (docs/cover.md, "The invariant, and two covers").
+// part 5 alone, each with greedy set covers and, in exact mode, again with exact ones ("-exact";
+// left out where they place the same poses); all go into the poses file, and gs-assign keeps the
+// one the certificate prefers (docs/cover.md, "The invariant, and two covers", "Exact set cover").
 //
 // Zero-length lines. A line whose vertices all coincide (a half that has shrunk into a corner
 // between two reached edges, or a line about to grow from a boundary point) has an empty gap
@@ -69,6 +71,7 @@
 #include "core/mission.h"
 #include "core/progress.h"
 #include "core/raster.h"
+#include "cover/set_cover.h"
 #include "visibility/detection.h"
 
 namespace gs::cover {
@@ -107,9 +110,14 @@ struct CoverOptions {
   bool invariant = false;
   double line_advance = 0;  // metres the lines move at most from one step to the next (δ)
   // Place the poses two ways, with the passes above (invariant off) and with the line cover and
-  // the invariant alone, and keep the one with fewer UAVs among those whose discrete plan clears
-  // E; ties and doubt go to the invariant (see "Two covers" above).
+  // the invariant alone (each also with exact set covers, unless set_cover says greedy), and keep
+  // the one with fewest UAVs among those whose discrete plan clears E; ties and doubt go to the
+  // invariant, greedy before exact (see "Two covers" above).
   bool choose = false;
+  // How the set covers (the cells beside the lines, what they passed over, the cells no pose sees,
+  // the doors) are solved: exactly within a node limit, from the greedy start (the default), or
+  // greedy alone (the rule of older versions, for comparison).
+  SetCoverSettings set_cover;
   // Told how far the cover has got (steps of each pass; core/progress.h); no effect on the poses.
   ProgressSink progress;
 };
@@ -170,13 +178,15 @@ bool seen_despite_drift(const visibility::DetectionSets& sets, const Cell& from,
 std::vector<Cell> swept_by_ends(const std::vector<LineCell>& cells, const std::vector<Cell>& previous,
                                 const Terrain25D& terrain, double limit);
 
-// The greedy cover of one rasterised line: the chosen UAV cells in the order they were placed.
-// `also` are further cells that must be seen (swept_by_ends), covered like the band.
+// The cover of one rasterised line: the chosen UAV cells in the order they were placed.
+// `also` are further cells that must be seen (swept_by_ends), covered like the band, by the set
+// cover `set_cover` (its outcome added to `tally` when given).
 // `line_poses`, when given, receives how many of the returned cells part 1 (the line itself) placed:
 // they come first, the cells beside it after.
 std::vector<Cell> cover_line(const visibility::DetectionSets& sets, const std::vector<LineCell>& cells,
                              const LineCoverParameters& parameters, const std::vector<Cell>& also = {},
-                             size_t* line_poses = nullptr);
+                             size_t* line_poses = nullptr, const SetCoverSettings& set_cover = {},
+                             SetCoverTally* tally = nullptr);
 std::vector<Cell> cover_line(const visibility::DetectionSets& sets, const std::vector<LineCell>& cells);
 
 // Poses covering every line of every step of `sweep`, with with_mission(options, mission).

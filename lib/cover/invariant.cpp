@@ -264,7 +264,8 @@ class IdealModel {
 std::vector<RepairStep> hold_invariant(const visibility::DetectionSets& sets, const Grid<int32_t>& cleared,
                                        const std::vector<std::vector<Cell>>& candidates,
                                        std::vector<std::vector<Cell>>& poses, double tolerance,
-                                       const ProgressSink& progress) {
+                                       const ProgressSink& progress, const SetCoverSettings& set_cover,
+                                       SetCoverTally* tally) {
   const Terrain25D& terrain = sets.terrain();
   const GridShape g{terrain.height.cols, terrain.height.rows};
   const std::vector<uint8_t> in_e = e_mask(terrain);
@@ -278,6 +279,7 @@ std::vector<RepairStep> hold_invariant(const visibility::DetectionSets& sets, co
   }
   std::vector<RepairStep> report(poses.size());
   std::vector<uint8_t> in_doors(in_e.size(), 0), before;
+  std::vector<uint32_t> door_index(in_e.size(), 0);  // a door's place in its step's list
   std::vector<size_t> flooded;
   auto cell_at = [&](size_t i) {
     return Cell{static_cast<int>(i % static_cast<size_t>(g.cols)), static_cast<int>(i / static_cast<size_t>(g.cols))};
@@ -307,32 +309,23 @@ std::vector<RepairStep> hold_invariant(const visibility::DetectionSets& sets, co
     std::vector<size_t> doors = doors_now();
     report[t].doors = doors.size();
     if (!doors.empty()) {
-      // Greedy set cover of the doors: each round the candidate whose rest set holds most of them
-      // (ties: the first, doors before the step's own candidates).
+      // Set cover of the doors; candidates: the doors, then the step's own (the greedy rule's
+      // ties go to the first).
       std::vector<Cell> pool;
       for (size_t i : doors) pool.push_back(cell_at(i));
       for (const Cell& c : candidates[t]) pool.push_back(c);
-      size_t left = doors.size();
-      while (left > 0) {
-        size_t best = 0, best_count = 0;
-        for (size_t p = 0; p < pool.size(); ++p) {
-          size_t count = 0;
-          for (uint32_t i : rest.at(pool[p])) count += in_doors[i];
-          if (count > best_count) {
-            best_count = count;
-            best = p;
-          }
-        }
-        if (best_count == 0) break;
-        for (uint32_t i : rest.at(pool[best])) {
-          left -= in_doors[i];
-          in_doors[i] = 0;
-        }
-        if (std::find(poses[t].begin(), poses[t].end(), pool[best]) == poses[t].end()) {
-          poses[t].push_back(pool[best]);
+      std::vector<std::vector<uint32_t>> covers(pool.size());
+      for (size_t d = 0; d < doors.size(); ++d) door_index[doors[d]] = static_cast<uint32_t>(d);
+      for (size_t p = 0; p < pool.size(); ++p)
+        for (uint32_t i : rest.at(pool[p]))
+          if (in_doors[i]) covers[p].push_back(door_index[i]);
+      const SetCoverSolution solution = minimum_set_cover(covers, doors.size(), set_cover);
+      if (tally) tally->add(solution);
+      for (size_t p : solution.chosen)
+        if (std::find(poses[t].begin(), poses[t].end(), pool[p]) == poses[t].end()) {
+          poses[t].push_back(pool[p]);
           ++report[t].poses;
         }
-      }
       for (size_t i : doors) in_doors[i] = 0;
       model.contaminated() = before;
       model.move_to(poses[t], flooded);

@@ -30,7 +30,7 @@
 // The invariant: K(t) ∩ S(t) = ∅ at every step, so K(T − 1) = ∅: the discrete plan clears all of E.
 // The repair: where step t's poses leave K(t) ∩ S(t) ≠ ∅, the doors
 //     D(t) = { x ∈ K(t) ∩ S(t) : x ∈ K(t − 1), or x has an 8-neighbour in K(t) − S(t) }
-// are seen by more poses (greedy set cover). One round suffices: on the way of any contamination
+// are seen by more poses (set cover, cover/set_cover.h). One round suffices: on the way of any contamination
 // into S(t) the first cell in S(t) is a door, and poses added only shrink K(t). The repair is
 // checked anyway, and a failure is an error that names the step and the cell.
 #include <cstdint>
@@ -40,6 +40,7 @@
 #include "core/formats.h"
 #include "core/progress.h"
 #include "core/raster.h"
+#include "cover/set_cover.h"
 #include "visibility/detection.h"
 
 namespace gs::cover {
@@ -65,11 +66,13 @@ struct RepairStep {
 // Adds to `poses[t]` (cells, in the order placed) what each step needs to hold the invariant, one
 // step after the other; `candidates[t]` are further cells a repair pose may take (the line cells of
 // the step; the doors themselves always are). `tolerance` is the protocol's (metres). Throws
-// gs::Error naming the step and cell if a step cannot be repaired.
+// gs::Error naming the step and cell if a step cannot be repaired. The doors are covered by
+// `set_cover` (cover/set_cover.h), each step's outcome added to `tally` when given.
 std::vector<RepairStep> hold_invariant(const visibility::DetectionSets& sets, const Grid<int32_t>& cleared,
                                        const std::vector<std::vector<Cell>>& candidates,
                                        std::vector<std::vector<Cell>>& poses, double tolerance,
-                                       const ProgressSink& progress = {});
+                                       const ProgressSink& progress = {}, const SetCoverSettings& set_cover = {},
+                                       SetCoverTally* tally = nullptr);
 
 // |K(T − 1)|: the cells of E the discrete plan of `poses` leaves contaminated at its last step
 // (computed like hold_invariant, incrementally).

@@ -121,16 +121,23 @@ int main() {
                 same ? "" : " (DIFFERS from 1 thread!)", peak_rss_kib() / 1024);
     if (threads == 1) reference = std::move(poses);
   }
-  {
+  // The pipeline's whole cover (both candidates, the pass over unseen cells), with the set covers
+  // solved greedily and exactly: what the exact search costs and saves.
+  for (bool exact : {false, true}) {
     auto t0 = std::chrono::steady_clock::now();
     visibility::DetectionSets sets(t, mission);
     cover::CoverOptions on_threads;
     on_threads.threads = hw;
+    on_threads.set_cover.exact = exact;
     PoseSet poses = cover::cover_sweep(sets, plan, cover::with_mission(on_threads, mission, t.geo.resolution));
     size_t total = 0;
     for (const auto& s : poses.steps) total += s.poses.size();
-    std::printf("with the pass over unseen cells, %d thread(s): %.2f s wall, team size %d, %zu poses\n", hw,
-                seconds_since(t0), poses.team_size, total);
+    std::printf("whole cover, %s set cover, %d thread(s): %.2f s wall, team size %d (%s), %zu poses\n",
+                exact ? "exact" : "greedy", hw, seconds_since(t0), poses.team_size, poses.method.c_str(), total);
+    for (const CoverCandidate& c : poses.candidates)
+      std::printf("  %s: team %d; %zu set-cover instances, %zu proven minimum, %zu poses (greedy %zu)\n",
+                  c.method.c_str(), c.team_size, c.set_cover.instances, c.set_cover.optimal, c.set_cover.poses,
+                  c.set_cover.greedy_poses);
   }
   auto t0 = std::chrono::steady_clock::now();
   auto counts = cover::coverage_counts(t, reference, mission);

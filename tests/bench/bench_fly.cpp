@@ -8,14 +8,32 @@
 #include <cstdlib>
 #include <random>
 #include <sstream>
+#include <string>
 
 #include "core/flight_log.h"
 #include "fly/fly.h"
 #include "testing/flight_terrain.h"
 
 int main(int argc, char** argv) {
+  const char* usage = "usage: bench_fly [steps=60 (at least 2)] [physics_rate=400 (Hz, at least 200)]\n";
+  // A number or nothing: a typo must not run a different benchmark than the one asked for.
+  auto number = [&](int i, double fallback, double least) {
+    if (argc <= i) return fallback;
+    char* end = nullptr;
+    const double v = std::strtod(argv[i], &end);
+    if (end == argv[i] || *end != '\0' || !(v >= least)) {
+      std::fputs(usage, stderr);
+      std::exit(std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h" ? 0 : 2);
+    }
+    return v;
+  };
+  if (argc > 3) {
+    std::fputs(usage, stderr);
+    return 2;
+  }
   const int team = 12;
-  const int steps = argc > 1 ? std::atoi(argv[1]) : 60;
+  const int steps = static_cast<int>(number(1, 60, 2));
+  const double physics_rate = number(2, 0, 200);
   const auto terrain = gs::testing::flat_terrain(400, 400, 0.25);  // 100 m × 100 m
   gs::Mission mission;
   mission.max_speed = 1.0;
@@ -35,7 +53,7 @@ int main(int argc, char** argv) {
   }
   const auto plan = gs::testing::plan_from_waypoints(w, terrain, mission);
   gs::fly::FlyOptions options;
-  if (argc > 2) options.physics_rate = std::atof(argv[2]);  // e.g. 200 (the allowed minimum)
+  if (physics_rate > 0) options.physics_rate = physics_rate;
   // Wall time and this thread's CPU time: on a shared machine the wall clock also counts the time
   // the scheduler gives to other processes.
   auto cpu_now = [] {

@@ -138,7 +138,9 @@ size_t check_geopackage(const std::filesystem::path& gpkg, const RasterFrame& ra
     have.insert(name);
     const OGRSpatialReference* crs = layer->GetSpatialRef();
     EXPECT_TRUE(crs && crs->IsSame(raster.crs.get())) << name << ": not in the raster's CRS";
-    if (name != "bridges") EXPECT_GT(layer->GetFeatureCount(), 0) << name << ": empty";
+    if (name != "bridges") {
+      EXPECT_GT(layer->GetFeatureCount(), 0) << name << ": empty";
+    }
     for (auto& f : *layer) {
       check_feature_geometry(f->GetGeometryRef(), name + " feature " + std::to_string(f->GetFID()));
       if (name == "poses") {

@@ -84,7 +84,7 @@ RenderMission column_sweep(const Terrain25D& t, double sensor_range, double flig
         const Cell cell = t.geo.cell_of(top.x(), py);
         const Point2 centre = t.geo.cell_centre(cell);
         poses.poses.push_back({{centre.x(), centre.y(), t.height[cell] + flight_height},
-                               static_cast<int>(step.lines.size())});
+                               static_cast<int>(step.lines.size()), {}});
       }
       step.lines.push_back(line);
       r = end + 1;

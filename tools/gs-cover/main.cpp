@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   struct {
     std::string input, map, output, coverage;
     int threads = 0;
+    std::string set_cover = "exact";
+    size_t set_cover_nodes = gs::cover::SetCoverSettings{}.node_limit;
     size_t max_cells = gs::kDefaultMaxCells;
     gs::MissionOptions mission;
   } opt;
@@ -30,6 +32,15 @@ int main(int argc, char** argv) {
         app.add_option("--threads", opt.threads, "Worker threads (0: one per core)")
             ->check(gs::non_negative_number())
             ->capture_default_str();
+        app.add_option("--set-cover", opt.set_cover,
+                       "How the cells that must be seen once are covered: exact (fewest poses, proven within "
+                       "the node limit, from the greedy start) or greedy (older versions' rule)")
+            ->check(CLI::IsMember({"exact", "greedy"}))
+            ->capture_default_str();
+        app.add_option("--set-cover-nodes", opt.set_cover_nodes,
+                       "Search nodes per set-cover instance before the best cover found is kept unproven")
+            ->check(gs::positive_number())
+            ->capture_default_str();
         gs::add_max_cells_option(app, opt.max_cells);
         gs::add_mission_options(app, opt.mission, keys);
       },
@@ -39,6 +50,7 @@ int main(int argc, char** argv) {
         gs::Mission mission = gs::resolve_mission(opt.mission, map, keys);
         gs::cover::CoverOptions options;
         options.threads = opt.threads;
+        options.set_cover = {opt.set_cover == "exact", opt.set_cover_nodes};
         gs::Progress progress = ctx.progress("covering the lines");
         options.progress = progress.sink();
         gs::PoseSet poses = gs::cover::cover_sweep(map.terrain, sweep, mission, options);
@@ -58,5 +70,9 @@ int main(int argc, char** argv) {
         gs::write_file_atomically(opt.output, gs::dump_json(doc));
         ctx.log("team size " + std::to_string(poses.team_size) + " over " + std::to_string(poses.steps.size()) +
                 " steps");
+        for (const gs::CoverCandidate& c : poses.candidates)
+          ctx.log("set cover (" + c.method + "): " + std::to_string(c.set_cover.instances) + " instances, " +
+                  std::to_string(c.set_cover.optimal) + " proven minimum, " + std::to_string(c.set_cover.poses) +
+                  " poses where greedy takes " + std::to_string(c.set_cover.greedy_poses));
       });
 }

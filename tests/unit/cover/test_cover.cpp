@@ -374,7 +374,7 @@ TEST(CoverageCounts, CountsEveryPoseOfEveryStep) {
   }
   EXPECT_GT(nonzero, 0u);
   gs::PoseSet outside;
-  outside.steps.push_back({{{{-5.0, 3.0, 0.0}, 0}}});
+  outside.steps.push_back({{{{-5.0, 3.0, 0.0}, 0, {}}}});
   EXPECT_THROW(gs::cover::coverage_counts(t, outside, m), gs::Error);
 }
 

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <utility>
 
 #include "core/motion.h"
 #include "cover/cover.h"
@@ -170,6 +172,63 @@ TEST(HoldInvariant, DoorsAreSeenOnlyWhereTheyAreNeeded) {
   for (size_t s = 0; s < held.steps.size(); ++s) EXPECT_EQ(held.steps[s].poses.size(), alone.steps[s].poses.size());
 }
 
+// The set covers solved exactly or greedily (cover/set_cover.h): either way the invariant holds at
+// every step; the exact search takes no more poses than greedy on any instance, proves most of
+// them, and saves poses somewhere on these terrains (the test can fail); greedy mode's tally is
+// greedy's own.
+TEST(HoldInvariant, ExactAndGreedySetCoversBothHoldItAndExactTakesNoMore) {
+  const gs::Mission m = gs::testing::freiburg_sensing();
+  size_t saved = 0;
+  std::vector<Terrain25D> terrains;
+  for (uint64_t seed : {31u, 32u, 33u, 34u}) {
+    gs::testing::RandomTerrainOptions o;
+    o.buildings = 12;
+    o.vegetation = 6;
+    terrains.push_back(terrain(seed, 140, 100, o));
+  }
+  // Two crops of Freiburg: drop-outs and block feet that lines' poses cannot see need poses of
+  // their own, several to a step, where the exact search finds fewer.
+  for (const auto& [col, row] : {std::pair{150, 300}, std::pair{300, 600}}) {
+    std::optional<Terrain25D> crop = gs::testing::load_freiburg(col, row, 240, 200);
+    ASSERT_TRUE(crop) << "the Freiburg map is not found";
+    gs::testing::verify_set_reachable(*crop);
+    terrains.push_back(std::move(*crop));
+  }
+  for (size_t i = 0; i < terrains.size(); ++i) {
+    SCOPED_TRACE("terrain " + std::to_string(i));
+    const Terrain25D& t = terrains[i];
+    const double advance = 1.0;
+    const gs::SweepPlan plan = sweeping_line(t, advance / t.geo.resolution);
+    gs::visibility::DetectionSets sets(t, m);
+    const Cleared c = cleared_of(t, plan, advance);
+    for (bool exact : {false, true}) {
+      gs::cover::CoverOptions options = gs::cover::with_mission({}, m, t.geo.resolution);
+      options.line_advance = advance;
+      options.set_cover.exact = exact;
+      const gs::PoseSet poses = gs::cover::cover_sweep(sets, plan, options);
+      EXPECT_EQ(poses.set_cover, exact ? "exact" : "greedy");
+      for (const gs::CoverCandidate& k : poses.candidates) {
+        SCOPED_TRACE(k.method);
+        EXPECT_LE(k.set_cover.optimal, k.set_cover.instances);
+        const bool exact_candidate = k.method.ends_with("-exact");
+        EXPECT_TRUE(exact || !exact_candidate) << "greedy alone was asked for";
+        if (exact_candidate) {
+          EXPECT_LE(k.set_cover.poses, k.set_cover.greedy_poses);
+          saved += k.set_cover.greedy_poses - k.set_cover.poses;
+        } else {
+          EXPECT_EQ(k.set_cover.poses, k.set_cover.greedy_poses);
+        }
+        if (!k.method.starts_with("invariant")) continue;
+        const gs::PoseSet held = gs::select_cover(poses, k.method);
+        const auto states = gs::cover::ideal_states(sets, c.step, pose_cells(t, held), gs::kProtocolTolerance);
+        for (size_t s = 0; s < states.size(); ++s) EXPECT_EQ(states[s].leaked, 0u) << "step " << s;
+        EXPECT_EQ(states.back().contaminated, 0u);
+      }
+    }
+  }
+  EXPECT_GT(saved, 0u);
+}
+
 // Two covers: the file's steps are one candidate, the other rides along; each candidate's team
 // and what its discrete plan leaves are recorded.
 TEST(TwoCovers, BothCandidatesAreRecordedAndTheKeptOneClearsE) {
@@ -182,9 +241,12 @@ TEST(TwoCovers, BothCandidatesAreRecordedAndTheKeptOneClearsE) {
   gs::cover::CoverOptions both = gs::cover::with_mission({}, m, t.geo.resolution);
   both.line_advance = 1.0;
   const gs::PoseSet poses = gs::cover::cover_sweep(sets, plan, both);
-  ASSERT_EQ(poses.candidates.size(), 2u);
+  // The greedy covers, then the exact ones that differ from them.
+  ASSERT_GE(poses.candidates.size(), 2u);
+  ASSERT_LE(poses.candidates.size(), 4u);
   EXPECT_EQ(poses.candidates[0].method, "invariant");
   EXPECT_EQ(poses.candidates[1].method, "passes");
+  for (size_t k = 2; k < poses.candidates.size(); ++k) EXPECT_TRUE(poses.candidates[k].method.ends_with("-exact"));
   EXPECT_EQ(poses.candidates[0].cells_left, 0u);
   int with_steps = 0;
   for (const auto& c : poses.candidates) {
@@ -197,8 +259,13 @@ TEST(TwoCovers, BothCandidatesAreRecordedAndTheKeptOneClearsE) {
       EXPECT_EQ(gs::select_cover(poses, c.method).team_size, c.team_size);
     }
   }
-  EXPECT_EQ(with_steps, 1);
+  EXPECT_EQ(with_steps, static_cast<int>(poses.candidates.size()) - 1);
   EXPECT_THROW(gs::select_cover(poses, "exact"), gs::Error);
+  // Greedy alone: the two greedy covers.
+  both.set_cover.exact = false;
+  const gs::PoseSet greedy = gs::cover::cover_sweep(sets, plan, both);
+  ASSERT_EQ(greedy.candidates.size(), 2u);
+  EXPECT_EQ(greedy.set_cover, "greedy");
 }
 
 }  // namespace
