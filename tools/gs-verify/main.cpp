@@ -1,5 +1,6 @@
 // gs-verify: flight log or plan + elevation → independent proof of the guarantee by replaying
 // contamination on the grid of E. Exit 1 (after writing verify.json) when the guarantee fails.
+#include <cmath>
 #include <fstream>
 #include <optional>
 
@@ -85,6 +86,7 @@ int main(int argc, char** argv) {
         gs::write_file_atomically(opt.output, gs::dump_json(doc));
         if (!report.guarantee) throw gs::Error(gs::verify::failure_summary(report));
         ctx.log("guarantee held: " + std::to_string(report.free_cells) + " cells clear after " +
-                std::to_string(report.samples) + " samples (" + gs::shortest(report.end_time) + " s)");
+                std::to_string(report.samples) + " samples (" +
+                gs::shortest(std::round(report.end_time * 10) / 10) + " s)");
       });
 }
