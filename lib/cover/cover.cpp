@@ -193,7 +193,7 @@ void cover_the_rest(const visibility::DetectionSets& sets, const std::vector<Lin
       if (sees_within(d, full2, candidates[k], unseen[u])) covers[k].push_back(static_cast<uint32_t>(u));
   }
   const SetCoverSolution solution = minimum_set_cover(covers, unseen.size(), settings);
-  if (tally) tally->add(solution);
+  if (tally) add_to(*tally, solution);
   std::vector<uint8_t> seen(unseen.size(), 0);
   for (size_t k : solution.chosen) {
     for (uint32_t u : covers[k]) seen[u] = 1;
@@ -294,6 +294,11 @@ std::vector<Cell> cover_line(const visibility::DetectionSets& sets, const std::v
 
 namespace {
 
+// The threads CoverOptions::threads asks for (0: one per core).
+int worker_threads(const CoverOptions& options) {
+  return options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
 // Runs fn(t) for every step on `threads` threads, advancing `done` after each; rethrows the error a
 // single thread would have met first.
 template <class Fn>
@@ -347,8 +352,7 @@ PoseSet cover_once(const visibility::DetectionSets& sets, const SweepPlan& sweep
   if (!(sets.sensor().sensor_range > 0))
     throw Error("cover: the sensor range must be > 0, got " + fmt(sets.sensor().sensor_range));
   const size_t steps = sweep.steps.size();
-  const int threads = options.threads > 0 ? options.threads
-                                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = worker_threads(options);
   // One bar over the passes, each weighted by its share of the time on Freiburg: rasterising is
   // quick, covering the lines and what they passed over take most of it, the cells no pose sees
   // (one pass over E against every line cell) the rest.
@@ -538,7 +542,7 @@ PoseSet cover_once(const visibility::DetectionSets& sets, const SweepPlan& sweep
   }
   for (const PoseStep& s : result.steps)
     result.team_size = std::max(result.team_size, static_cast<int>(s.poses.size()));
-  for (const SetCoverTally& s : step_tally) tally.add(s);
+  for (const SetCoverTally& s : step_tally) add_to(tally, s);
   report_progress(options.progress, 1, 1);
   return result;
 }
@@ -597,8 +601,7 @@ PoseSet cover_sweep(const visibility::DetectionSets& sets, const SweepPlan& swee
       report_progress(options.progress, static_cast<size_t>(1000 * sum / static_cast<double>(share.size())), 1000);
     };
   };
-  const int threads = options.threads > 0 ? options.threads
-                                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = worker_threads(options);
   const ProgressSink nobody;
   ProgressCounter unreported(nobody, 0);
   for_each_step(tasks.size(), threads, unreported, [&](size_t k) {
@@ -614,9 +617,7 @@ PoseSet cover_sweep(const visibility::DetectionSets& sets, const SweepPlan& swee
     SetCoverTally tally;
     PoseSet poses = cover_once(sets, sweep, o, tally);
     const std::string method = std::string(task.held ? "invariant" : "passes") + (task.exact ? "-exact" : "");
-    all[k] = {{method, poses.team_size, task.held ? 0 : cells_left(sets, poses),
-               {tally.instances, tally.optimal, tally.greedy_poses, tally.poses}, {}},
-              std::move(poses)};
+    all[k] = {{method, poses.team_size, task.held ? 0 : cells_left(sets, poses), tally, {}}, std::move(poses)};
   });
   // An exact cover that placed the very same poses as its greedy one is left out.
   std::vector<char> keep(tasks.size(), 1);

@@ -320,7 +320,7 @@ std::vector<RepairStep> hold_invariant(const visibility::DetectionSets& sets, co
         for (uint32_t i : rest.at(pool[p]))
           if (in_doors[i]) covers[p].push_back(door_index[i]);
       const SetCoverSolution solution = minimum_set_cover(covers, doors.size(), set_cover);
-      if (tally) tally->add(solution);
+      if (tally) add_to(*tally, solution);
       for (size_t p : solution.chosen)
         if (std::find(poses[t].begin(), poses[t].end(), pool[p]) == poses[t].end()) {
           poses[t].push_back(pool[p]);

@@ -193,18 +193,18 @@ SetCoverSolution minimum_set_cover(const std::vector<std::vector<uint32_t>>& cov
   return out;
 }
 
-void SetCoverTally::add(const SetCoverSolution& s) {
-  ++instances;
-  optimal += s.optimal ? 1 : 0;
-  greedy_poses += s.greedy;
-  poses += s.chosen.size();
+void add_to(SetCoverTally& tally, const SetCoverSolution& s) {
+  ++tally.instances;
+  tally.optimal += s.optimal ? 1 : 0;
+  tally.greedy_poses += s.greedy;
+  tally.poses += s.chosen.size();
 }
 
-void SetCoverTally::add(const SetCoverTally& t) {
-  instances += t.instances;
-  optimal += t.optimal;
-  greedy_poses += t.greedy_poses;
-  poses += t.poses;
+void add_to(SetCoverTally& tally, const SetCoverTally& more) {
+  tally.instances += more.instances;
+  tally.optimal += more.optimal;
+  tally.greedy_poses += more.greedy_poses;
+  tally.poses += more.poses;
 }
 
 }  // namespace gs::cover

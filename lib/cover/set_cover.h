@@ -21,6 +21,8 @@
 #include <string>
 #include <vector>
 
+#include "core/formats.h"
+
 namespace gs::cover {
 
 struct SetCoverSettings {
@@ -43,15 +45,10 @@ struct SetCoverSolution {
 SetCoverSolution minimum_set_cover(const std::vector<std::vector<uint32_t>>& covers, size_t elements,
                                    const SetCoverSettings& settings);
 
-// What the set covers of one cover pass came to, summed over its instances (poses.json reports it
-// per cover candidate).
-struct SetCoverTally {
-  size_t instances = 0;     // set-cover problems solved (each line's rest, each step's doors, ...)
-  size_t optimal = 0;       // of them, proven minimum
-  size_t greedy_poses = 0;  // poses the greedy covers of the same instances take
-  size_t poses = 0;         // poses taken
-  void add(const SetCoverSolution& s);
-  void add(const SetCoverTally& t);
-};
+// What the set covers of one cover came to, summed over its instances: the figures poses.json
+// reports per cover candidate (core/formats.h), added up here.
+using SetCoverTally = CoverCandidate::SetCovers;
+void add_to(SetCoverTally& tally, const SetCoverSolution& s);
+void add_to(SetCoverTally& tally, const SetCoverTally& more);
 
 }  // namespace gs::cover
