@@ -240,20 +240,8 @@ Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission&
         certifier->advance(to);
       }
     }
-    const int phases = n == 0 ? 0 : *std::max_element(phase.begin(), phase.end()) + 1;
-    const std::vector<GroupTiming> timing = step_timings(transfer, phase, lockstep);
-    std::vector<double> arrival(n, step_start);
-    double departure = step_start, next_start = step_start;
-    for (int p = 0; p < phases; ++p) {
-      double phase_end = departure;
-      for (size_t i = 0; i < n; ++i) {
-        if (phase[i] != p) continue;
-        arrival[i] = departure + transfer[i].duration(timing[i]);
-        phase_end = std::max(phase_end, arrival[i]);
-      }
-      departure = phase_end;
-      next_start = std::max(next_start, phase_end);
-    }
+    std::vector<double> arrival;
+    const double next_start = wave_arrivals(step_start, transfer, phase, lockstep, &arrival);
     for (size_t i = 0; i < n; ++i) {
       auto& u = plan.uavs[i];
       distance += transfer[i].distance();
@@ -271,6 +259,13 @@ Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission&
   }
   plan.planned_mission_time = step_start;
   plan.planned_total_distance = distance;
+  plan.trajectory.stop_and_go_time = plan.planned_mission_time;
+  if (options.trajectory == TrajectoryMode::smooth) {
+    const SmoothTrajectory smooth = smooth_trajectory(plan, terrain, limits);
+    time_plan(plan, terrain, limits, smooth);
+    plan.trajectory = {trajectory_name(TrajectoryMode::smooth), smooth.flown_through, smooth.slowed, smooth.split,
+                       plan.trajectory.stop_and_go_time};
+  }
   report_progress(options.progress, 1, 1);
   return plan;
 }

@@ -10,6 +10,7 @@
 #include "core/mission.h"
 #include "core/motion.h"
 #include "core/raster.h"
+#include "core/trajectory.h"
 
 namespace gs::assign {
 
@@ -25,6 +26,9 @@ struct AssignOptions {
   // the terrain's reachable free space E.
   bool certify = true;
   certify::CertifyOptions certificate;
+  // How the plan is timed and to be flown (core/trajectory.h): smooth runs through the waypoints
+  // of single-wave steps, or a stop at every waypoint.
+  TrajectoryMode trajectory = TrajectoryMode::smooth;
   // Told the steps assigned and timed so far (core/progress.h); no effect on the plan.
   ProgressSink progress;
 };

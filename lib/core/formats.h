@@ -175,6 +175,18 @@ struct PlanCertificate {
   size_t ideal_final_cells = 0;  // cells the discrete plan leaves contaminated
 };
 
+// How the plan is to be flown (core/trajectory.h): "stop-and-go" (every UAV stops at every
+// waypoint) or "smooth" (through the waypoints where the protocol needs no hold); with the counts
+// of step boundaries the smooth trajectory flies through, slowed down at, or had to stop at
+// although they need no hold.
+struct PlanTrajectory {
+  std::string mode = "stop-and-go";
+  size_t flown_through = 0;
+  size_t slowed = 0;
+  size_t stopped = 0;
+  double stop_and_go_time = 0;  // s: the planned mission time had it been flown stop-and-go
+};
+
 struct Plan {
   int team_size = 0;
   std::vector<UavPlan> uavs;
@@ -185,6 +197,7 @@ struct Plan {
   double planned_total_distance = 0;  // metres, all UAVs
   std::optional<PlanCertificate> certificate;  // absent when gs-assign did not certify
   std::string cover;  // the poses' candidate it was planned from (PoseSet::method); "" if not recorded
+  PlanTrajectory trajectory;  // absent in the file: stop-and-go
 };
 
 // ---- gs-flight/1 (gs-fly) ---------------------------------------------------------------------

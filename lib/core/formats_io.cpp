@@ -356,6 +356,11 @@ Json plan_body(const Plan& p) {
                            {"ideal_final_cells", c.ideal_final_cells}};
   }
   if (!p.cover.empty()) body["cover"] = p.cover;
+  body["trajectory"] = {{"mode", p.trajectory.mode},
+                        {"flown_through", p.trajectory.flown_through},
+                        {"slowed", p.trajectory.slowed},
+                        {"stopped", p.trajectory.stopped},
+                        {"stop_and_go_time", p.trajectory.stop_and_go_time}};
   return body;
 }
 
@@ -374,6 +379,16 @@ Plan read_plan_body(const JsonView& root) {
     p.certificate = pc;
   }
   if (auto cover = root.optional("cover")) p.cover = cover->string();
+  if (auto t = root.optional("trajectory")) {
+    t->only_keys({"mode", "flown_through", "slowed", "stopped", "stop_and_go_time"});
+    p.trajectory.mode = (*t)["mode"].string();
+    if (p.trajectory.mode != "smooth" && p.trajectory.mode != "stop-and-go")
+      (*t)["mode"].fail("must be \"smooth\" or \"stop-and-go\"");
+    p.trajectory.flown_through = static_cast<size_t>((*t)["flown_through"].integer_in(0, 1LL << 40));
+    p.trajectory.slowed = static_cast<size_t>((*t)["slowed"].integer_in(0, 1LL << 40));
+    p.trajectory.stopped = static_cast<size_t>((*t)["stopped"].integer_in(0, 1LL << 40));
+    p.trajectory.stop_and_go_time = (*t)["stop_and_go_time"].non_negative();
+  }
   p.team_size = static_cast<int>(root["team_size"].integer_in(1, 1 << 20));
   p.planned_mission_time = root["planned_mission_time"].non_negative();
   p.planned_total_distance = root["planned_total_distance"].non_negative();
@@ -499,7 +514,7 @@ PoseSet read_poses_file(const std::string& path) {
 Plan read_plan_file(const std::string& path) {
   return read_file_of_kind(path, "plan", [](const JsonView& r) {
     r.only_keys({GS_ENVELOPE_KEYS, "team_size", "planned_mission_time", "planned_total_distance", "launch", "uavs",
-                 "certificate", "cover", "stats"});
+                 "certificate", "cover", "trajectory", "stats"});
     return read_plan_body(r);
   });
 }

@@ -78,6 +78,12 @@ inline double trapezoid_time(double distance, double max_speed, double max_accel
 // acceleration (docs/flight.md, measured there), so that the flown speed and acceleration stay
 // within the mission's limits. Each leg lasts this much longer than the plain trapezoid.
 inline constexpr double kAccelerationRiseTime = 0.15;  // s
+// Above 1 m/s² the rise lengthens in proportion, so the jerk stays what it is at 1 m/s²
+// (2 / 0.15 ≈ 13 m/s³): the tilt can follow it. At 4 m/s² a 0.15 s rise made the flown speed
+// 5 % too high and the UAVs stray 0.15 m from a smooth reference (docs/flight.md, "Limits").
+inline double acceleration_rise_time(double max_acceleration) {
+  return kAccelerationRiseTime * std::max(1.0, max_acceleration);
+}
 
 // Height of the terrain at world point (x, y): the height of the cell containing it, with points
 // outside the raster clamped to the nearest border cell. An empty raster has height 0.
@@ -143,7 +149,9 @@ struct MotionLimits {
   double max_acceleration = 1;
   double clearance = 1;
   double rise_time = kAccelerationRiseTime;  // s, TrapezoidProfile::rise_time of every leg
-  static MotionLimits of(const Mission& m) { return {m.max_speed, m.max_acceleration, m.clearance}; }
+  static MotionLimits of(const Mission& m) {
+    return {m.max_speed, m.max_acceleration, m.clearance, acceleration_rise_time(m.max_acceleration)};
+  }
 };
 
 // Plans the transfer a→b over `terrain` (see the top of this file). Throws gs::Error on non-finite

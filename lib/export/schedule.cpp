@@ -6,8 +6,21 @@
 #include "core/error.h"
 #include "core/motion.h"
 #include "core/terrain.h"
+#include "core/trajectory.h"
 
 namespace gs::exporter {
+
+Schedule flown_schedule_of(const Plan& plan, const Terrain25D& terrain, const Mission& mission,
+                           const std::string& name) {
+  if (plan.trajectory.mode == "stop-and-go") return schedule_of(plan, name);
+  for (const UavPlan& u : plan.uavs)
+    if (u.waypoints.size() != plan.uavs.front().waypoints.size() || u.planned_arrival.size() != u.waypoints.size())
+      return schedule_of(plan, name);  // its error names what is wrong
+  Plan stopping = plan;
+  time_plan(stopping, terrain, MotionLimits::of(mission), SmoothTrajectory{});
+  stopping.trajectory = PlanTrajectory{};
+  return schedule_of(stopping, name);
+}
 
 Schedule schedule_of(const Plan& plan, const std::string& name) {
   if (plan.uavs.empty()) throw Error(name, "the plan has no UAV");

@@ -45,6 +45,11 @@ struct Schedule {
 // Throws gs::Error("<name>: …") when the plan's per-UAV lists do not all have one entry per step or
 // an arrival is not finite.
 Schedule schedule_of(const Plan& plan, const std::string& name = "plan.json");
+// The schedule an autopilot flies: an autopilot's mission stops at its waypoints, so a smooth plan
+// (core/trajectory.h) is timed stop-and-go first, as gs-assign --trajectory stop-and-go would
+// (its mission time is the plan's trajectory.stop_and_go_time); a stop-and-go plan as it is.
+Schedule flown_schedule_of(const Plan& plan, const Terrain25D& terrain, const Mission& mission,
+                           const std::string& name = "plan.json");
 
 enum class ItemKind { takeoff, waypoint, land };
 

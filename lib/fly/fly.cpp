@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/motion.h"
 #include "core/terrain.h"
+#include "core/trajectory.h"
 
 namespace gs::fly {
 
@@ -106,6 +107,12 @@ FlightResult fly_plan(const Plan& plan, const Terrain25D& terrain, const Mission
   std::vector<Uav> uavs(n);
   std::vector<Eigen::Vector3d> positions(n);  // compact copy for the separation check
   size_t step = 0;
+  // Smooth runs (core/trajectory.h): their steps follow one continuous reference per UAV from the
+  // run's start, and each inner step ends at its planned reach time, not on arrivals.
+  SmoothTrajectory smooth;
+  if (plan.trajectory.mode == trajectory_name(TrajectoryMode::smooth)) smooth = smooth_trajectory(plan, terrain, limits);
+  const SmoothRun* run = nullptr;
+  double run_start = 0;
   double deadline = 0;
   const double waiting_phase = std::numeric_limits<double>::infinity();
   // Departure phases (Plan: UavPlan::phase): a UAV leaves once every UAV of a lower phase in the
@@ -124,6 +131,9 @@ FlightResult fly_plan(const Plan& plan, const Terrain25D& terrain, const Mission
     return any;
   };
   auto begin_step = [&](double t) {
+    const int r = smooth.run_of_step.empty() ? -1 : smooth.run_of_step[step];
+    run = r >= 0 ? &smooth.runs[static_cast<size_t>(r)] : nullptr;
+    if (run && step == run->first) run_start = t;
     for (size_t i = 0; i < n; ++i) {
       const Point3 from = step == 0 ? (plan.launch.empty() ? plan.uavs[i].waypoints[0] : plan.launch[i])
                                     : plan.uavs[i].waypoints[step - 1];
@@ -146,6 +156,11 @@ FlightResult fly_plan(const Plan& plan, const Terrain25D& terrain, const Mission
     for (size_t i = 0; i < n; ++i) uavs[i].group = timing[i];
     result.step_start[step] = t;
     report_progress(opt.progress, step, steps);
+    if (run) {
+      for (Uav& u : uavs) u.transfer_start = run_start;
+      deadline = run_start + opt.step_time_factor * run->reach.back() + opt.step_time_margin;
+      return;
+    }
     deadline = t;
     release(t);
   };
@@ -182,8 +197,16 @@ FlightResult fly_plan(const Plan& plan, const Terrain25D& terrain, const Mission
       bool all = true;
       for (size_t i = 0; i < n; ++i) {
         Uav& u = uavs[i];
-        if (!u.reached && t >= u.transfer_start + u.transfer.duration(u.group)) {
-          const Eigen::Vector3d target = vec(plan.uavs[i].waypoints[step]);
+        const Eigen::Vector3d target = vec(plan.uavs[i].waypoints[step]);
+        if (!u.reached && run && step < run->last) {
+          // An inner step of a run ends at its reach time, every UAV then within the tolerance
+          // of its waypoint (the protocol's arrival, recorded with the deviation).
+          if (t >= run_start + run->reach[step - run->first]) {
+            u.reached = true;
+            result.arrival[i][step] = t;
+            max_deviation = std::max(max_deviation, (u.state.position - target).head<2>().norm());
+          }
+        } else if (!u.reached && t >= (run ? run_start + run->arrival[i] : u.transfer_start + u.transfer.duration(u.group))) {
           if ((u.state.position - target).squaredNorm() <= tol2 && u.state.velocity.squaredNorm() <= speed2) {
             u.reached = true;
             result.arrival[i][step] = t;
@@ -239,12 +262,13 @@ FlightResult fly_plan(const Plan& plan, const Terrain25D& terrain, const Mission
     // Control and integration over [t, t + dt).
     for (size_t i = 0; i < n; ++i) {
       Uav& u = uavs[i];
-      MotionState ref = u.transfer.at(t - u.transfer_start, u.group);
+      auto reference = [&](double at) {
+        return run ? run->paths[i].at(at - run_start) : u.transfer.at(at - u.transfer_start, u.group);
+      };
+      MotionState ref = reference(t);
       // The horizontal acceleration is fed forward from acceleration_lead seconds ahead: the
       // quadrotor accelerates sideways only once it has tilted, and that takes about this long.
-      if (quad.acceleration_lead > 0)
-        ref.acceleration.head<2>() =
-            u.transfer.at(t - u.transfer_start + quad.acceleration_lead, u.group).acceleration.head<2>();
+      if (quad.acceleration_lead > 0) ref.acceleration.head<2>() = reference(t + quad.acceleration_lead).acceleration.head<2>();
       const double error = (ref.position - u.state.position).norm();
       if (!(error <= opt.divergence_distance))  // also catches NaN
         throw Error("fly", "UAV " + std::to_string(i) + " diverged at t = " + num(t) + " s (" +

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "core/flight_log.h"
+#include "core/trajectory.h"
 #include "fly/fly.h"
 #include "testing/flight_terrain.h"
 
@@ -95,5 +96,23 @@ int main(int argc, char** argv) {
   std::printf("  samples                  %zu; CSV write %.3f s (%.1f MB), read %.3f s\n",
               result.samples.size(), std::chrono::duration<double>(c1 - c0).count(),
               csv.str().size() / 1e6, std::chrono::duration<double>(c2 - c1).count());
+  // The same plan timed and flown through its waypoints (core/trajectory.h).
+  gs::Plan smooth_plan = plan;
+  const auto p0 = std::chrono::steady_clock::now();
+  const gs::SmoothTrajectory smooth = gs::smooth_trajectory(plan, terrain, gs::MotionLimits::of(mission));
+  const auto p1 = std::chrono::steady_clock::now();
+  gs::time_plan(smooth_plan, terrain, gs::MotionLimits::of(mission), smooth);
+  smooth_plan.trajectory.mode = gs::trajectory_name(gs::TrajectoryMode::smooth);
+  const auto f0 = std::chrono::steady_clock::now();
+  const gs::fly::FlightResult flown = gs::fly::fly_plan(smooth_plan, terrain, mission, options);
+  const auto f1 = std::chrono::steady_clock::now();
+  std::printf("  smooth: planned in %.3f s (%zu boundaries through, %zu slowed, %zu stopped, %zu runs left "
+              "stop-and-go as no faster); mission %.1f s "
+              "(planned %.1f s), flown in %.3f s wall, deviation %.3f m, speed %.4f m/s, acceleration %.4f m/s^2\n",
+              std::chrono::duration<double>(p1 - p0).count(), smooth.flown_through, smooth.slowed, smooth.split,
+              smooth.stopped_runs,
+              flown.summary.mission_time, smooth_plan.planned_mission_time,
+              std::chrono::duration<double>(f1 - f0).count(), flown.summary.max_reference_deviation,
+              flown.summary.max_flown_speed, flown.summary.max_flown_acceleration);
   return back.size() == result.samples.size() ? 0 : 1;
 }

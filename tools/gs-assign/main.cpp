@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
     size_t max_cells = gs::kDefaultMaxCells;
     gs::MissionOptions mission;
     bool no_certify = false;
+    std::string trajectory = "smooth";
   } opt;
   const std::vector<std::string>& keys = gs::stage_parameter_keys("assign");
   return gs::run_tool(
@@ -30,6 +31,11 @@ int main(int argc, char** argv) {
         gs::add_output_option(app, opt.output, "Team plan (gs-plan/1)");
         app.add_flag("--no-certify", opt.no_certify,
                      "Keep the heuristic departure phases unchecked (the plan then carries no certificate)");
+        app.add_option("--trajectory", opt.trajectory,
+                       "How the UAVs fly (docs/flight.md): smooth (through the waypoints wherever the "
+                       "protocol needs no hold) or stop-and-go (a stop at every waypoint)")
+            ->check(CLI::IsMember({"smooth", "stop-and-go"}))
+            ->capture_default_str();
         gs::add_max_cells_option(app, opt.max_cells);
         gs::add_mission_options(app, opt.mission, keys);
       },
@@ -43,6 +49,7 @@ int main(int argc, char** argv) {
         gs::Plan plan = gs::assign::assign_best_cover(poses, map.terrain, mission, [&] {
           gs::assign::AssignOptions o;
           o.certify = !opt.no_certify;
+          o.trajectory = gs::trajectory_mode(opt.trajectory);
           o.progress = progress.sink();
           return o;
         }(), &tried);
@@ -52,7 +59,13 @@ int main(int argc, char** argv) {
         gs::append_body(doc, gs::plan_body(plan));
         gs::write_file_atomically(opt.output, gs::dump_json(doc));
         std::string line = std::to_string(plan.team_size) + " UAVs, planned mission time " +
-                           gs::shortest(std::round(plan.planned_mission_time * 10) / 10) + " s";
+                           gs::shortest(std::round(plan.planned_mission_time * 10) / 10) + " s (" +
+                           plan.trajectory.mode;
+        if (plan.trajectory.mode == "smooth")
+          line += ": " + std::to_string(plan.trajectory.flown_through) + " step boundaries flown through, " +
+                  std::to_string(plan.trajectory.slowed) + " of them slowed, " +
+                  std::to_string(plan.trajectory.stopped) + " stopped at";
+        line += ")";
         if (const auto& c = plan.certificate)
           line += "; " + std::to_string(c->certified) + " of " + std::to_string(c->transitions) +
                   " transitions certified (" + std::to_string(c->repaired) + " by splitting their departure phases)";

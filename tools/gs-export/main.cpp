@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
         std::optional<gs::exporter::Schedule> schedule;
         std::vector<gs::exporter::UavMission> missions;
         if (stages.plan) {
-          schedule = gs::exporter::schedule_of(*stages.plan, plan_name);
+          schedule = gs::exporter::flown_schedule_of(*stages.plan, map.terrain, mission, plan_name);
           missions = gs::exporter::missions_of(*schedule, map.terrain, mission, plan_name);
         }
         const std::string prefix = opt.prefix.empty() ? map.spec.name : opt.prefix;

@@ -16,10 +16,13 @@ using gs::assign::assign_plan;
 
 // These tests check the travel-time assignment and the heuristic departure phases on random pose
 // sets that sweep nothing; the certificate that may split those phases is tested on sweeps
-// (certified_phases_test.cpp, the pipeline tests).
+// (certified_phases_test.cpp, the pipeline tests). They time the plan stop-and-go, the timing
+// whose rules they check; smooth runs are compared with it below and tested in
+// tests/unit/core/trajectory_test.cpp.
 gs::assign::AssignOptions uncertified() {
   gs::assign::AssignOptions o;
   o.certify = false;
+  o.trajectory = gs::TrajectoryMode::stop_and_go;
   return o;
 }
 
@@ -198,6 +201,28 @@ TEST(AssignPlan, InvariantsOnRandomPoseSets) {
     }
   EXPECT_GT(late, 0u) << "no UAV waited for a replacement: make before break went untested";
   EXPECT_GT(joined, 0u) << "no UAV waited with a neighbour: the rule against parting went untested";
+}
+
+TEST(AssignPlan, SmoothTimingChangesOnlyTheTimesAndIsNoSlower) {
+  const auto terrain = gs::testing::flat_terrain(60, 60, 0.5);
+  const auto m = test_mission();
+  for (uint32_t seed = 1; seed <= 6; ++seed) {
+    const auto poses = gs::testing::random_pose_set(seed, 12, 6, 12.0, 6.0);
+    const auto stop = assign_plan(poses, terrain, m, uncertified());
+    gs::assign::AssignOptions o = uncertified();
+    o.trajectory = gs::TrajectoryMode::smooth;
+    const auto smooth = assign_plan(poses, terrain, m, o);
+    EXPECT_EQ(stop.trajectory.mode, "stop-and-go");
+    EXPECT_EQ(smooth.trajectory.mode, "smooth");
+    EXPECT_LE(smooth.planned_mission_time, stop.planned_mission_time + 1e-9) << "seed " << seed;
+    ASSERT_EQ(smooth.uavs.size(), stop.uavs.size());
+    for (size_t i = 0; i < stop.uavs.size(); ++i) {
+      EXPECT_EQ(smooth.uavs[i].pose, stop.uavs[i].pose);
+      EXPECT_EQ(smooth.uavs[i].phase, stop.uavs[i].phase);
+      for (size_t k = 0; k < stop.uavs[i].waypoints.size(); ++k)
+        EXPECT_EQ(smooth.uavs[i].waypoints[k], stop.uavs[i].waypoints[k]);
+    }
+  }
 }
 
 TEST(AssignPlan, EachStepMinimisesTotalTravelTime) {

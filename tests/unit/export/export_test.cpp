@@ -37,7 +37,7 @@ struct Bundled {
                                             (golden / "sweep.json").string(), (golden / "poses.json").string(),
                                             (golden / "plan.json").string()});
   const Plan& plan = *stages.plan;
-  Schedule schedule = schedule_of(plan);
+  Schedule schedule = flown_schedule_of(plan, map.terrain, mission);
   std::vector<UavMission> missions;
   Georeference geo{map.terrain.geo, map.spec.geographic_origin, "map.json"};
 
@@ -81,7 +81,9 @@ TEST(Export, ScheduleKeepsTheProtocol) {
         EXPECT_GE(s.step_start[t], s.uavs[i].steps[t - 1].arrive);
       }
     }
-  EXPECT_DOUBLE_EQ(s.mission_time, c.plan.planned_mission_time);
+  // Missions stop at every waypoint: a smooth plan is scheduled as it would be flown stop-and-go.
+  EXPECT_DOUBLE_EQ(s.mission_time, c.plan.trajectory.mode == "smooth" ? c.plan.trajectory.stop_and_go_time
+                                                                       : c.plan.planned_mission_time);
   // Transfers wait for other waves exactly where the plan has more than one phase.
   bool waits = false;
   for (const UavSchedule& u : s.uavs)
