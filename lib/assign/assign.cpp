@@ -101,9 +101,13 @@ Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission&
     const auto& first = poses.steps.front().poses;
     for (size_t i = 0; i < n; ++i) where[i] = first[i < first.size() ? i : 0].position;
   }
-  auto next_pose = [&](size_t i, size_t t) -> const Point3* {
+  // The next pose UAV i takes from step t on, and the step that needs it.
+  auto next_pose = [&](size_t i, size_t t, size_t* needed = nullptr) -> const Point3* {
     for (size_t k = t; k < steps; ++k)
-      if (chosen[k][i] >= 0) return &poses.steps[k].poses[static_cast<size_t>(chosen[k][i])].position;
+      if (chosen[k][i] >= 0) {
+        if (needed) *needed = k;
+        return &poses.steps[k].poses[static_cast<size_t>(chosen[k][i])].position;
+      }
     return nullptr;
   };
   // Make before break: a UAV that leaves its pose for one farther than `short_move` waits, in a
@@ -116,6 +120,23 @@ Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission&
   const double short_move = 0.5 * mission.sensor_range;
   const double far_move = mission.sensor_range;
   auto horizontal = [](const Point3& a, const Point3& b) { return std::hypot(a.x - b.x, a.y - b.y); };
+  // A UAV flying ahead to a pose needed `steps_left` steps from now (it must be there the step
+  // before, so it has this step and steps_left − 1 more) spreads the flight over them: each step it goes as far as the lines' own
+  // longest move, or the share of what is left that gets it there in time, whichever is longer.
+  // Its waypoints in between lie on the straight way at the cruise altitude of the whole
+  // remaining transfer, so the pieces climb once, fly level and descend once (core/motion.h), and
+  // a smooth run flies through them; no step waits for it longer than for its lines, where that
+  // is possible. Flown in one piece it held the step it left in (Freiburg: 154 steps, 2722 s).
+  auto fly_ahead = [&](const Point3& from, const Point3& to, size_t steps_left, double lines_move) -> Point3 {
+    const double remaining = horizontal(from, to);
+    if (steps_left <= 1 || remaining <= 0) return to;
+    const double share = remaining / static_cast<double>(steps_left);
+    const double go = std::max(lines_move, share);
+    if (go >= remaining) return to;
+    const double f = go / remaining;
+    const double cruise = plan_transfer(from, to, terrain, limits).cruise_z;
+    return {from.x + f * (to.x - from.x), from.y + f * (to.y - from.y), cruise};
+  };
   std::unique_ptr<visibility::DetectionSets> sets;
   std::unique_ptr<certify::Certifier> certifier;
   PlanCertificate certificate;
@@ -140,12 +161,20 @@ Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission&
     report_progress(pass2_progress, t, steps);
     const auto& targets = poses.steps[t].poses;
     const bool moves = t > 0 || explicit_launch;
+    // The lines' own longest move in this step: how far a UAV flying ahead may go in it without
+    // making the step longer.
+    double lines_move = 0;
+    for (size_t i = 0; i < n; ++i)
+      if (chosen[t][i] >= 0)
+        lines_move = std::max(lines_move, horizontal(where[i], targets[static_cast<size_t>(chosen[t][i])].position));
     for (size_t i = 0; i < n; ++i) {
       target[i] = where[i];
       if (chosen[t][i] >= 0) {
         target[i] = targets[static_cast<size_t>(chosen[t][i])].position;
       } else if (t > 0 && plan.uavs[i].pose.back() < 0) {
-        if (const Point3* ahead = next_pose(i, t)) target[i] = *ahead;
+        size_t needed = 0;
+        if (const Point3* ahead = next_pose(i, t, &needed))
+          target[i] = options.spread_fly_ahead ? fly_ahead(where[i], *ahead, needed - t, lines_move) : *ahead;
       }
       transfer[i] = moves ? plan_transfer(where[i], target[i], terrain, limits) : Transfer{};
     }
@@ -259,6 +288,7 @@ Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission&
   }
   plan.planned_mission_time = step_start;
   plan.planned_total_distance = distance;
+  plan.fly_ahead = options.spread_fly_ahead ? "spread" : "direct";
   plan.trajectory.stop_and_go_time = plan.planned_mission_time;
   if (options.trajectory == TrajectoryMode::smooth) {
     const SmoothTrajectory smooth = smooth_trajectory(plan, terrain, limits);
@@ -276,31 +306,50 @@ Plan assign_best_cover(const PoseSet& poses, const Terrain25D& terrain, const Mi
   if (options.certify && options.launch.empty())
     for (const CoverCandidate& c : poses.candidates)
       if (!c.steps.empty()) candidates.push_back(select_cover(poses, c.method));
-  if (candidates.size() == 1) {
+  if (!options.certify) {
     Plan plan = assign_plan(poses, terrain, mission, options);
     plan.cover = poses.method;
     return plan;
   }
   std::optional<Plan> best;
+  size_t best_index = 0;
   auto rank = [](const Plan& p) {
     const PlanCertificate& c = *p.certificate;
     const bool certified = c.certified == c.transitions && c.ideal_final_cells == 0;
     return std::make_tuple(!certified, c.ideal_final_cells > 0, c.transitions - c.certified, p.team_size);
   };
-  for (size_t k = 0; k < candidates.size(); ++k) {
+  // Each candidate, then the best of them with its fly-ahead spread: one plan more than there are
+  // candidates.
+  const double parts = static_cast<double>(candidates.size() + 1);
+  auto plan_one = [&](size_t k, bool spread, double part) {
     AssignOptions o = options;
-    o.progress = progress_part(options.progress, static_cast<double>(k) / candidates.size(),
-                               static_cast<double>(k + 1) / candidates.size());
+    o.spread_fly_ahead = spread;
+    o.progress = progress_part(options.progress, part / parts, (part + 1) / parts);
     Plan plan = assign_plan(candidates[k], terrain, mission, o);
     plan.cover = candidates[k].method;
     if (tried) {
       const PlanCertificate& c = *plan.certificate;
-      tried->push_back(plan.cover + ": " + std::to_string(plan.team_size) + " UAVs, " + std::to_string(c.certified) +
-                       " of " + std::to_string(c.transitions) + " transitions certified, " +
-                       std::to_string(c.ideal_final_cells) + " cells left");
+      tried->push_back(plan.cover + (spread ? " (fly-ahead spread)" : "") + ": " + std::to_string(plan.team_size) +
+                       " UAVs, " + std::to_string(c.certified) + " of " + std::to_string(c.transitions) +
+                       " transitions certified, " + std::to_string(c.ideal_final_cells) + " cells left, " +
+                       std::to_string(static_cast<long long>(std::round(plan.planned_mission_time))) + " s");
     }
-    if (!best || rank(plan) < rank(*best)) best = std::move(plan);
+    return plan;
+  };
+  for (size_t k = 0; k < candidates.size(); ++k) {
+    Plan plan = plan_one(k, false, static_cast<double>(k));
+    if (!best || rank(plan) < rank(*best)) {
+      best = std::move(plan);
+      best_index = k;
+    }
   }
+  // The kept cover with its flights ahead spread over the steps before their poses: kept instead
+  // when the certificate ranks it no worse and the mission is shorter (town 2824 s -> 1996 s, both
+  // certified; on Freiburg it leaves more transitions uncertified, so the direct flights stay).
+  Plan spread = plan_one(best_index, true, static_cast<double>(candidates.size()));
+  if (rank(spread) < rank(*best) ||
+      (rank(spread) == rank(*best) && spread.planned_mission_time < best->planned_mission_time))
+    best = std::move(spread);
   return std::move(*best);
 }
 

@@ -29,6 +29,10 @@ struct AssignOptions {
   // How the plan is timed and to be flown (core/trajectory.h): smooth runs through the waypoints
   // of single-wave steps, or a stop at every waypoint.
   TrajectoryMode trajectory = TrajectoryMode::smooth;
+  // A UAV flying ahead to its next pose flies there in the step after it left the lines (false),
+  // or spreads the flight over the steps before the pose is needed, each no longer than the lines'
+  // own longest move where there are steps enough (true). Recorded in Plan::fly_ahead.
+  bool spread_fly_ahead = false;
   // Told the steps assigned and timed so far (core/progress.h); no effect on the plan.
   ProgressSink progress;
 };
@@ -54,7 +58,9 @@ Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission&
 // certified (every transition, and the discrete plan clears E); then a discrete plan that clears
 // E, idle UAVs included; then fewer failed transitions (safety before cost: among plans the
 // certificate refuses, the one closest to a proof); then fewer UAVs; then the file's order, its
-// own steps first. Plan::cover names the candidate. Without certification, without
+// own steps first. Plan::cover names the candidate. The kept candidate is then planned once more
+// with its flights ahead spread (AssignOptions::spread_fly_ahead), and that plan is kept instead
+// when the same order ranks it no worse and its mission is shorter. Without certification, without
 // candidates, or with launch positions (made for one team), the file's steps are planned.
 // `tried`, when given, receives one line per candidate planned ("passes: 34 UAVs, 733 of 755
 // transitions certified, 0 cells left"), in the order planned.

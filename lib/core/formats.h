@@ -198,6 +198,9 @@ struct Plan {
   std::optional<PlanCertificate> certificate;  // absent when gs-assign did not certify
   std::string cover;  // the poses' candidate it was planned from (PoseSet::method); "" if not recorded
   PlanTrajectory trajectory;  // absent in the file: stop-and-go
+  // How UAVs without a pose fly to their next one (assign.h: AssignOptions::spread_fly_ahead):
+  // "direct" or "spread"; "" if not recorded.
+  std::string fly_ahead;
 };
 
 // ---- gs-flight/1 (gs-fly) ---------------------------------------------------------------------

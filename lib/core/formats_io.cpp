@@ -356,6 +356,7 @@ Json plan_body(const Plan& p) {
                            {"ideal_final_cells", c.ideal_final_cells}};
   }
   if (!p.cover.empty()) body["cover"] = p.cover;
+  if (!p.fly_ahead.empty()) body["fly_ahead"] = p.fly_ahead;
   body["trajectory"] = {{"mode", p.trajectory.mode},
                         {"flown_through", p.trajectory.flown_through},
                         {"slowed", p.trajectory.slowed},
@@ -379,6 +380,10 @@ Plan read_plan_body(const JsonView& root) {
     p.certificate = pc;
   }
   if (auto cover = root.optional("cover")) p.cover = cover->string();
+  if (auto f = root.optional("fly_ahead")) {
+    p.fly_ahead = f->string();
+    if (p.fly_ahead != "direct" && p.fly_ahead != "spread") f->fail("must be \"direct\" or \"spread\"");
+  }
   if (auto t = root.optional("trajectory")) {
     t->only_keys({"mode", "flown_through", "slowed", "stopped", "stop_and_go_time"});
     p.trajectory.mode = (*t)["mode"].string();
@@ -514,7 +519,7 @@ PoseSet read_poses_file(const std::string& path) {
 Plan read_plan_file(const std::string& path) {
   return read_file_of_kind(path, "plan", [](const JsonView& r) {
     r.only_keys({GS_ENVELOPE_KEYS, "team_size", "planned_mission_time", "planned_total_distance", "launch", "uavs",
-                 "certificate", "cover", "trajectory", "stats"});
+                 "certificate", "cover", "fly_ahead", "trajectory", "stats"});
     return read_plan_body(r);
   });
 }

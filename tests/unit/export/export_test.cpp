@@ -56,7 +56,8 @@ struct Bundled {
 const std::vector<std::string> kLayers = {"free_space", "simplified", "bridges",      "sweep_lines",
                                           "poses",      "waypoints",  "trajectories", "cleared"};
 
-// On every bundled map: corridor and corridor-grooves fly in one wave per step, town in up to six.
+// On every bundled map: the corridor flies in one wave per step, corridor-grooves in up to two, town in
+// up to six.
 TEST(Export, ScheduleKeepsTheProtocol) {
   for (const char* name : {"corridor", "corridor-grooves", "town"}) {
   SCOPED_TRACE(name);
@@ -88,7 +89,13 @@ TEST(Export, ScheduleKeepsTheProtocol) {
   bool waits = false;
   for (const UavSchedule& u : s.uavs)
     for (const ScheduledStep& st : u.steps) waits = waits || !st.waits_for.empty();
-  EXPECT_EQ(waits, c.name == "town");
+  bool phases = false;
+  for (const UavPlan& u : c.plan.uavs)
+    for (int p : u.phase) phases = phases || p > 0;
+  EXPECT_EQ(waits, phases);
+  if (c.name == std::string("town")) {
+    EXPECT_TRUE(waits);
+  }
   }
 }
 
