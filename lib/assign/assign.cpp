@@ -290,14 +290,17 @@ Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission&
   plan.planned_total_distance = distance;
   plan.fly_ahead = options.spread_fly_ahead ? "spread" : "direct";
   plan.trajectory.stop_and_go_time = plan.planned_mission_time;
-  if (options.trajectory == TrajectoryMode::smooth) {
-    const SmoothTrajectory smooth = smooth_trajectory(plan, terrain, limits);
-    time_plan(plan, terrain, limits, smooth);
-    plan.trajectory = {trajectory_name(TrajectoryMode::smooth), smooth.flown_through, smooth.slowed, smooth.split,
-                       plan.trajectory.stop_and_go_time};
-  }
+  if (options.trajectory == TrajectoryMode::smooth) time_smooth(plan, terrain, limits);
   report_progress(options.progress, 1, 1);
   return plan;
+}
+
+void time_smooth(Plan& plan, const Terrain25D& terrain, const MotionLimits& limits) {
+  const double stop_and_go = plan.planned_mission_time;
+  const SmoothTrajectory smooth = smooth_trajectory(plan, terrain, limits);
+  time_plan(plan, terrain, limits, smooth);
+  plan.trajectory = {trajectory_name(TrajectoryMode::smooth), smooth.flown_through, smooth.slowed, smooth.split,
+                     stop_and_go};
 }
 
 Plan assign_best_cover(const PoseSet& poses, const Terrain25D& terrain, const Mission& mission,
@@ -324,6 +327,9 @@ Plan assign_best_cover(const PoseSet& poses, const Terrain25D& terrain, const Mi
   auto plan_one = [&](size_t k, bool spread, double part) {
     AssignOptions o = options;
     o.spread_fly_ahead = spread;
+    // Only the two plans compared last are timed smooth (below): the candidates' rank does not
+    // read times, and smooth timing is most of a plan's cost on Freiburg.
+    o.trajectory = TrajectoryMode::stop_and_go;
     o.progress = progress_part(options.progress, part / parts, (part + 1) / parts);
     Plan plan = assign_plan(candidates[k], terrain, mission, o);
     plan.cover = candidates[k].method;
@@ -347,6 +353,10 @@ Plan assign_best_cover(const PoseSet& poses, const Terrain25D& terrain, const Mi
   // when the certificate ranks it no worse and the mission is shorter (town 2824 s -> 1996 s, both
   // certified; on Freiburg it leaves more transitions uncertified, so the direct flights stay).
   Plan spread = plan_one(best_index, true, static_cast<double>(candidates.size()));
+  if (options.trajectory == TrajectoryMode::smooth) {
+    time_smooth(*best, terrain, MotionLimits::of(mission));
+    time_smooth(spread, terrain, MotionLimits::of(mission));
+  }
   if (rank(spread) < rank(*best) ||
       (rank(spread) == rank(*best) && spread.planned_mission_time < best->planned_mission_time))
     best = std::move(spread);

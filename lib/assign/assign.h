@@ -53,6 +53,10 @@ Eigen::MatrixXd travel_time_matrix(const std::vector<Point3>& from, const std::v
 Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission& mission,
                  const AssignOptions& options = {});
 
+// Retimes a stop-and-go `plan` for smooth runs (core/trajectory.h) and records it in
+// Plan::trajectory, its stop-and-go time kept.
+void time_smooth(Plan& plan, const Terrain25D& terrain, const MotionLimits& limits);
+
 // The plan of the cover candidate the certificate prefers (PoseSet::candidates; docs/cover.md,
 // "Two covers"). Every candidate is planned by assign_plan, and the first by this order is kept:
 // certified (every transition, and the discrete plan clears E); then a discrete plan that clears
