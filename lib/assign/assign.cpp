@@ -25,6 +25,15 @@ Eigen::MatrixXd travel_time_matrix(const std::vector<Point3>& from, const std::v
   return m;
 }
 
+const char* fly_ahead_name(FlyAhead mode) {
+  switch (mode) {
+    case FlyAhead::spread: return "spread";
+    case FlyAhead::free: return "free";
+    case FlyAhead::direct: break;
+  }
+  return "direct";
+}
+
 Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission& mission,
                  const AssignOptions& options) {
   const size_t steps = poses.steps.size();
@@ -157,6 +166,8 @@ Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission&
   std::vector<Transfer> transfer(n);
   std::vector<int> phase(n);
   std::vector<char> lockstep(n);
+  // Free UAVs (AssignOptions::fly_ahead == free): flying ahead on their own clock in this step.
+  std::vector<char> free(n, 0), was_free(n, 0);
   for (size_t t = 0; t < steps; ++t) {
     report_progress(pass2_progress, t, steps);
     const auto& targets = poses.steps[t].poses;
@@ -169,12 +180,15 @@ Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission&
         lines_move = std::max(lines_move, horizontal(where[i], targets[static_cast<size_t>(chosen[t][i])].position));
     for (size_t i = 0; i < n; ++i) {
       target[i] = where[i];
+      free[i] = 0;
       if (chosen[t][i] >= 0) {
         target[i] = targets[static_cast<size_t>(chosen[t][i])].position;
       } else if (t > 0 && plan.uavs[i].pose.back() < 0) {
         size_t needed = 0;
-        if (const Point3* ahead = next_pose(i, t, &needed))
-          target[i] = options.spread_fly_ahead ? fly_ahead(where[i], *ahead, needed - t, lines_move) : *ahead;
+        if (const Point3* ahead = next_pose(i, t, &needed)) {
+          target[i] = options.fly_ahead == FlyAhead::spread ? fly_ahead(where[i], *ahead, needed - t, lines_move) : *ahead;
+          free[i] = options.fly_ahead == FlyAhead::free;
+        }
       }
       transfer[i] = moves ? plan_transfer(where[i], target[i], terrain, limits) : Transfer{};
     }
@@ -183,10 +197,11 @@ Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission&
     std::fill(phase.begin(), phase.end(), 0);
     if (t > 0) {
       std::vector<std::vector<size_t>> waits_for(n);
+      // A free UAV waits for nobody, and nobody waits for it: it takes no place now.
       for (size_t i = 0; i < n; ++i) {
-        if (plan.uavs[i].pose.back() < 0 || horizontal(where[i], target[i]) <= short_move) continue;
+        if (plan.uavs[i].pose.back() < 0 || free[i] || horizontal(where[i], target[i]) <= short_move) continue;
         for (size_t j = 0; j < n; ++j)
-          if (j != i && horizontal(where[j], target[j]) > far_move &&
+          if (j != i && !free[j] && horizontal(where[j], target[j]) > far_move &&
               horizontal(target[j], where[i]) <= short_move)
             waits_for[i].push_back(j);
       }
@@ -236,26 +251,43 @@ Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission&
       for (size_t i = 0; ordered && i < n; ++i)
         for (size_t j : waits_for[i]) ordered = ordered && raised[j] < raised[i];
       if (ordered) phase = raised;
+      // Phases renumbered without the free UAVs' (an empty wave is no wave).
+      std::vector<int> used;
+      for (size_t i = 0; i < n; ++i)
+        if (!free[i]) used.push_back(phase[i]);
+      std::sort(used.begin(), used.end());
+      used.erase(std::unique(used.begin(), used.end()), used.end());
+      for (size_t i = 0; i < n; ++i)
+        phase[i] = free[i] ? kFreePhase
+                           : static_cast<int>(std::lower_bound(used.begin(), used.end(), phase[i]) - used.begin());
     }
     if (certifier) {
       const std::vector<Point2> from = horizontal_of(where), to = horizontal_of(target);
-      if (from != to) {
+      if (from != to || free != was_free) {
         std::vector<char> idle(n);
         for (size_t i = 0; i < n; ++i) idle[i] = chosen[t][i] < 0;
         GuardedRepair repair = certified_with_guards(*certifier, from, to, phase, idle, static_cast<int>(t));
         phase = repair.phases.phases;
         for (size_t g : repair.guards) {
           // A guard hovers above its door like a pose there, at the flight height over its ground.
+          free[g] = 0;
           const Point2& door = repair.to[g];
           const Cell cell = terrain.geo.cell_of(door);
           target[g] = {door.x(), door.y(), double(terrain.height.at(cell.col, cell.row)) + mission.flight_height};
+          // A free guard's flight goes to its door instead, in the steps it was free: it is there
+          // before this step starts.
+          if (std::find(repair.relocated.begin(), repair.relocated.end(), g) != repair.relocated.end()) {
+            auto& u = plan.uavs[g];
+            for (size_t k = t; k-- > 0 && u.phase[k] == kFreePhase;) u.waypoints[k] = target[g];
+            where[g] = target[g];
+          }
           transfer[g] = plan_transfer(where[g], target[g], terrain, limits);
           lockstep[g] = 0;
         }
         certificate.guards += static_cast<int>(repair.guards.size());
         // A guard may be a UAV that was to fly ahead, now holding where it is: if it was the only
         // one to move, nobody moves, as gs-certify will see it.
-        if (repair.to != from) {
+        if (repair.to != repair.from || free != was_free) {
           ++certificate.transitions;
           if (repair.phases.failure) {
             certificate.failed_steps.push_back(static_cast<int>(t));
@@ -264,11 +296,12 @@ Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission&
             certificate.repaired += repair.phases.repaired;
           }
         }
-        certifier->advance(repair.to);
+        certifier->advance(repair.to, phase);
       } else {
-        certifier->advance(to);
+        certifier->advance(to, phase);
       }
     }
+    was_free = free;
     std::vector<double> arrival;
     const double next_start = wave_arrivals(step_start, transfer, phase, lockstep, &arrival);
     for (size_t i = 0; i < n; ++i) {
@@ -288,7 +321,21 @@ Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission&
   }
   plan.planned_mission_time = step_start;
   plan.planned_total_distance = distance;
-  plan.fly_ahead = options.spread_fly_ahead ? "spread" : "direct";
+  plan.fly_ahead = fly_ahead_name(options.fly_ahead);
+  // Free flights hold only the step that needs their pose, which the step-by-step arrivals above
+  // do not know: the plan is timed again as a whole.
+  if (options.fly_ahead == FlyAhead::free) {
+    time_plan(plan, terrain, limits, SmoothTrajectory{});
+    // A free guard's flight was sent to its door after its steps were planned.
+    plan.planned_total_distance = 0;
+    for (size_t i = 0; i < n; ++i)
+      for (size_t t = 1; t < steps; ++t)
+        plan.planned_total_distance +=
+            plan_transfer(plan.uavs[i].waypoints[t - 1], plan.uavs[i].waypoints[t], terrain, limits).distance();
+    if (explicit_launch)
+      for (size_t i = 0; i < n; ++i)
+        plan.planned_total_distance += plan_transfer(options.launch[i], plan.uavs[i].waypoints[0], terrain, limits).distance();
+  }
   plan.trajectory.stop_and_go_time = plan.planned_mission_time;
   if (options.trajectory == TrajectoryMode::smooth) time_smooth(plan, terrain, limits);
   report_progress(options.progress, 1, 1);
@@ -321,45 +368,50 @@ Plan assign_best_cover(const PoseSet& poses, const Terrain25D& terrain, const Mi
     const bool certified = c.certified == c.transitions && c.ideal_final_cells == 0;
     return std::make_tuple(!certified, c.ideal_final_cells > 0, c.transitions - c.certified, p.team_size);
   };
-  // Each candidate, then the best of them with its fly-ahead spread: one plan more than there are
-  // candidates.
-  const double parts = static_cast<double>(candidates.size() + 1);
-  auto plan_one = [&](size_t k, bool spread, double part) {
+  // Each candidate, then the best of them with its flights ahead spread, and free: two plans more
+  // than there are candidates.
+  const double parts = static_cast<double>(candidates.size() + (options.compare_fly_ahead ? 2 : 0));
+  auto plan_one = [&](size_t k, FlyAhead fly_ahead, double part) {
     AssignOptions o = options;
-    o.spread_fly_ahead = spread;
-    // Only the two plans compared last are timed smooth (below): the candidates' rank does not
-    // read times, and smooth timing is most of a plan's cost on Freiburg.
+    o.fly_ahead = fly_ahead;
+    // Only the plans compared last are timed smooth (below): the candidates' rank does not read
+    // times, and smooth timing is most of a plan's cost on Freiburg.
     o.trajectory = TrajectoryMode::stop_and_go;
     o.progress = progress_part(options.progress, part / parts, (part + 1) / parts);
     Plan plan = assign_plan(candidates[k], terrain, mission, o);
     plan.cover = candidates[k].method;
     if (tried) {
       const PlanCertificate& c = *plan.certificate;
-      tried->push_back(plan.cover + (spread ? " (fly-ahead spread)" : "") + ": " + std::to_string(plan.team_size) +
-                       " UAVs, " + std::to_string(c.certified) + " of " + std::to_string(c.transitions) +
-                       " transitions certified, " + std::to_string(c.ideal_final_cells) + " cells left, " +
+      tried->push_back(plan.cover +
+                       (fly_ahead == FlyAhead::direct ? "" : std::string(" (fly-ahead ") + fly_ahead_name(fly_ahead) + ")") +
+                       ": " + std::to_string(plan.team_size) + " UAVs, " + std::to_string(c.certified) + " of " +
+                       std::to_string(c.transitions) + " transitions certified, " +
+                       std::to_string(c.ideal_final_cells) + " cells left, " +
                        std::to_string(static_cast<long long>(std::round(plan.planned_mission_time))) + " s");
     }
     return plan;
   };
   for (size_t k = 0; k < candidates.size(); ++k) {
-    Plan plan = plan_one(k, false, static_cast<double>(k));
+    Plan plan = plan_one(k, options.compare_fly_ahead ? FlyAhead::direct : options.fly_ahead, static_cast<double>(k));
     if (!best || rank(plan) < rank(*best)) {
       best = std::move(plan);
       best_index = k;
     }
   }
-  // The kept cover with its flights ahead spread over the steps before their poses: kept instead
-  // when the certificate ranks it no worse and the mission is shorter (town 2824 s -> 1996 s, both
-  // certified; on Freiburg it leaves more transitions uncertified, so the direct flights stay).
-  Plan spread = plan_one(best_index, true, static_cast<double>(candidates.size()));
-  if (options.trajectory == TrajectoryMode::smooth) {
-    time_smooth(*best, terrain, MotionLimits::of(mission));
-    time_smooth(spread, terrain, MotionLimits::of(mission));
+  // The kept cover with its flights ahead spread over the steps before their poses, and with them
+  // free: kept instead when the certificate ranks it no worse and the mission is shorter (town
+  // 2824 s -> 1996 s spread, both certified; on Freiburg spreading leaves more transitions
+  // uncertified).
+  const double last = static_cast<double>(candidates.size());
+  if (options.trajectory == TrajectoryMode::smooth) time_smooth(*best, terrain, MotionLimits::of(mission));
+  if (!options.compare_fly_ahead) return std::move(*best);
+  for (FlyAhead mode : {FlyAhead::spread, FlyAhead::free}) {
+    Plan other = plan_one(best_index, mode, last + (mode == FlyAhead::free ? 1 : 0));
+    if (options.trajectory == TrajectoryMode::smooth) time_smooth(other, terrain, MotionLimits::of(mission));
+    if (rank(other) < rank(*best) ||
+        (rank(other) == rank(*best) && other.planned_mission_time < best->planned_mission_time))
+      best = std::move(other);
   }
-  if (rank(spread) < rank(*best) ||
-      (rank(spread) == rank(*best) && spread.planned_mission_time < best->planned_mission_time))
-    best = std::move(spread);
   return std::move(*best);
 }
 

@@ -14,6 +14,9 @@
 
 namespace gs::assign {
 
+enum class FlyAhead { direct, spread, free };
+const char* fly_ahead_name(FlyAhead mode);  // "direct", "spread", "free"
+
 struct AssignOptions {
   // Where the UAVs are at mission start, one per UAV of the team (size must equal the team size).
   // Empty (the default): UAV i starts at pose i of the first step, and the UAVs beyond that step's
@@ -29,10 +32,16 @@ struct AssignOptions {
   // How the plan is timed and to be flown (core/trajectory.h): smooth runs through the waypoints
   // of single-wave steps, or a stop at every waypoint.
   TrajectoryMode trajectory = TrajectoryMode::smooth;
-  // A UAV flying ahead to its next pose flies there in the step after it left the lines (false),
-  // or spreads the flight over the steps before the pose is needed, each no longer than the lines'
-  // own longest move where there are steps enough (true). Recorded in Plan::fly_ahead.
-  bool spread_fly_ahead = false;
+  // How a UAV without a pose flies ahead to its next one (recorded in Plan::fly_ahead): in the
+  // step after it left the lines (direct); spread over the steps before the pose is needed, each
+  // piece no longer than the lines' own longest move where there are steps enough (spread); or
+  // free: on its own clock, outside the protocol's waves (phase kFreePhase, core/formats.h), so
+  // that no step waits for it but the one that needs its pose; the certificate then counts nothing
+  // it sees on the way.
+  FlyAhead fly_ahead = FlyAhead::direct;
+  // assign_best_cover only: plan the kept cover with every way of flying ahead and keep the best
+  // (true), or plan every cover with `fly_ahead` alone (false).
+  bool compare_fly_ahead = true;
   // Told the steps assigned and timed so far (core/progress.h); no effect on the plan.
   ProgressSink progress;
 };
@@ -63,8 +72,10 @@ void time_smooth(Plan& plan, const Terrain25D& terrain, const MotionLimits& limi
 // E, idle UAVs included; then fewer failed transitions (safety before cost: among plans the
 // certificate refuses, the one closest to a proof); then fewer UAVs; then the file's order, its
 // own steps first. Plan::cover names the candidate. The kept candidate is then planned once more
-// with its flights ahead spread (AssignOptions::spread_fly_ahead), and that plan is kept instead
-// when the same order ranks it no worse and its mission is shorter. Without certification, without
+// with its flights ahead spread and once with them free (AssignOptions::fly_ahead; unless
+// compare_fly_ahead is false: then every candidate is planned with options.fly_ahead only), and
+// the plan the same order ranks first is kept, the shortest mission among equals (direct first on
+// a tie). Without certification, without
 // candidates, or with launch positions (made for one team), the file's steps are planned.
 // `tried`, when given, receives one line per candidate planned ("passes: 34 UAVs, 733 of 755
 // transitions certified, 0 cells left"), in the order planned.

@@ -10,13 +10,24 @@
 namespace gs::assign {
 namespace {
 
-// Phases renumbered 0, 1, .. in the same order (an empty wave is no wave).
-std::vector<int> compact(std::vector<int> phases) {
-  std::vector<int> used = phases;
+// Phases renumbered 0, 1, .. in the same order (an empty wave is no wave); `free` marks the UAVs
+// that stay free (kFreePhase) whatever their number.
+std::vector<int> compact(std::vector<int> phases, const std::vector<char>& free) {
+  std::vector<int> used;
+  for (size_t i = 0; i < phases.size(); ++i)
+    if (!free[i]) used.push_back(phases[i]);
   std::sort(used.begin(), used.end());
   used.erase(std::unique(used.begin(), used.end()), used.end());
-  for (int& p : phases) p = static_cast<int>(std::lower_bound(used.begin(), used.end(), p) - used.begin());
+  for (size_t i = 0; i < phases.size(); ++i)
+    phases[i] = free[i] ? kFreePhase
+                        : static_cast<int>(std::lower_bound(used.begin(), used.end(), phases[i]) - used.begin());
   return phases;
+}
+
+std::vector<char> free_of(const std::vector<int>& phases) {
+  std::vector<char> free(phases.size());
+  for (size_t i = 0; i < phases.size(); ++i) free[i] = phases[i] == kFreePhase;
+  return free;
 }
 
 double distance_to_leg(const Point2& p, const Point2& a, const Point2& b) {
@@ -29,12 +40,14 @@ std::vector<std::vector<int>> splits(const certify::Certifier& certifier, const 
                                      const certify::TransitionFailure& f, const std::vector<Point2>& from,
                                      const std::vector<Point2>& to) {
   const size_t n = phases.size();
+  const std::vector<char> free = free_of(phases);
+  auto compact = [&](std::vector<int> p) { return gs::assign::compact(std::move(p), free); };
   std::vector<int> base(n);
   for (size_t i = 0; i < n; ++i) base[i] = 2 * phases[i] + 1;
   const int wave = 2 * f.wave + 1;
   std::vector<size_t> movers;
   for (size_t i = 0; i < n; ++i)
-    if (phases[i] == f.wave && from[i] != to[i]) movers.push_back(i);
+    if (!free[i] && phases[i] == f.wave && from[i] != to[i]) movers.push_back(i);
   std::vector<std::vector<int>> out;
   if (movers.size() < 2) return out;
   for (int u : f.uavs) {
@@ -117,11 +130,30 @@ PhaseRepair certified_phases(certify::Certifier& certifier, const std::vector<Po
   return r;
 }
 
-GuardedRepair certified_with_guards(certify::Certifier& certifier, const std::vector<Point2>& from,
+std::vector<int> merged_waves(certify::Certifier& certifier, const std::vector<Point2>& to, std::vector<int> phases,
+                              int step) {
+  auto top = [&] {
+    int p = 0;
+    for (int q : phases) p = std::max(p, q);
+    return p;
+  };
+  for (int wave = 0; wave < top();) {
+    std::vector<int> merged = phases;
+    for (int& p : merged)
+      if (p > wave) --p;  // wave + 1 joins `wave`, the later ones move down (kFreePhase stays)
+    if (!certifier.check(to, merged, step)) phases = std::move(merged);
+    else ++wave;
+  }
+  return phases;
+}
+
+GuardedRepair certified_with_guards(certify::Certifier& certifier, const std::vector<Point2>& from_in,
                                     const std::vector<Point2>& to, const std::vector<int>& phases,
                                     const std::vector<char>& idle, int step) {
   GuardedRepair r;
   r.to = to;
+  r.from = from_in;
+  const std::vector<Point2>& from = r.from;
   r.phases = certified_phases(certifier, from, to, phases, step);
   std::vector<int> planned = phases;  // the phases before repair, guards in front
   std::vector<char> free = idle;
@@ -143,18 +175,29 @@ GuardedRepair certified_with_guards(certify::Certifier& certifier, const std::ve
     }
     if (!guard) break;
     free[*guard] = 0;
+    // A guard is in the protocol's waves (a free UAV sent as a guard is free no longer).
     std::vector<int> guarded = planned;
+    std::vector<char> stays_free = free_of(planned);
     for (size_t i = 0; i < guarded.size(); ++i) {
       const bool is_guard = i == *guard || std::find(r.guards.begin(), r.guards.end(), i) != r.guards.end();
+      if (is_guard) stays_free[i] = 0;
       guarded[i] = is_guard ? 0 : planned[i] + (r.guards.empty() ? 1 : 0);
     }
-    guarded = compact(guarded);
+    guarded = compact(guarded, stays_free);
+    // A free UAV (not in the cover now) is at its place when the step starts: its free flight goes
+    // there instead (relocate), and it hovers from the start rather than flying in first.
+    const bool relocates = !certifier.present(*guard);
+    const Point2 origin = from[*guard];
     std::optional<PhaseRepair> kept;
     std::vector<Point2> kept_to;
     for (const Point2& place : places) {
-      std::vector<Point2> with_guard = r.to;
+      std::vector<Point2> with_guard = r.to, start = from;
       with_guard[*guard] = place;
-      PhaseRepair tried = certified_phases(certifier, from, with_guard, guarded, step);
+      if (relocates) {
+        certifier.relocate(*guard, place);
+        start[*guard] = place;
+      }
+      PhaseRepair tried = certified_phases(certifier, start, with_guard, guarded, step);
       const size_t leaked = tried.failure ? tried.failure->cells : 0;
       if (!kept || leaked < (kept->failure ? kept->failure->cells : 0)) {
         kept = std::move(tried);
@@ -162,12 +205,25 @@ GuardedRepair certified_with_guards(certify::Certifier& certifier, const std::ve
       }
       if (leaked == 0) break;
     }
-    if (kept->failure && kept->failure->cells >= f.cells) break;
+    if (kept->failure && kept->failure->cells >= f.cells) {
+      if (relocates) certifier.relocate(*guard, origin);
+      break;
+    }
+    if (relocates) {
+      certifier.relocate(*guard, kept_to[*guard]);
+      r.from[*guard] = kept_to[*guard];
+      r.relocated.push_back(*guard);
+    }
     r.to = std::move(kept_to);
     r.phases = std::move(*kept);
     r.phases.repaired = true;
     planned = std::move(guarded);
     r.guards.push_back(*guard);
+  }
+  if (!r.phases.failure) {
+    const std::vector<int> merged = merged_waves(certifier, r.to, r.phases.phases, step);
+    r.merged = merged != r.phases.phases;
+    r.phases.phases = merged;
   }
   return r;
 }

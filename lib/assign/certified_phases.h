@@ -31,13 +31,25 @@ PhaseRepair certified_phases(certify::Certifier& certifier, const std::vector<Po
 // (TransitionFailure::door), or where one of the UAVs it names leaves from, whichever leaks least,
 // and holds the way shut while the others move. Guards are added one at a time, the idle UAV
 // nearest to the door first, each followed by certified_phases(), for as long as each one lowers
-// the leaked cells; a guard that does not is not kept. `to` and the phases of
-// the result are those to fly; `guards` the UAVs sent, in order.
+// the leaked cells; a guard that does not is not kept. A guard that is free now (not in the
+// certifier's cover) does not fly in first: its free flight goes to its place instead
+// (Certifier::relocate), and it hovers there from the start of the step (`relocated`; `from` has
+// it there). `to` and the phases of the result are those to fly; `guards` the UAVs sent, in
+// order. Once certified, the waves are merged where the certificate allows (merged_waves).
 struct GuardedRepair {
   PhaseRepair phases;
-  std::vector<Point2> to;
+  std::vector<Point2> from, to;
   std::vector<size_t> guards;
+  std::vector<size_t> relocated;
+  bool merged = false;  // merged_waves changed the phases
 };
+// Departure phases with fewer waves that the certificate still accepts: wave w + 1 joins wave w
+// wherever the transition stays certified, from the first wave on (`phases` must be certified;
+// kFreePhase is kept). Gs-assign's make-before-break phases and the repair's splits are guesses at
+// a safe order; each wave merged is one arrival less that the others wait for.
+std::vector<int> merged_waves(certify::Certifier& certifier, const std::vector<Point2>& to, std::vector<int> phases,
+                              int step);
+
 GuardedRepair certified_with_guards(certify::Certifier& certifier, const std::vector<Point2>& from,
                                     const std::vector<Point2>& to, const std::vector<int>& phases,
                                     const std::vector<char>& idle, int step);

@@ -9,7 +9,10 @@
 // previous waypoint to their new one, in any way and at any pace (they may stop, go back along
 // the segment, or arrive at different times), while every other UAV hovers: the earlier phases at
 // their new waypoints, the later ones at their previous waypoints. Step t+1 starts when every UAV
-// has arrived at its step-t waypoint. Throughout, a UAV keeps within `tolerance` metres
+// has arrived at its step-t waypoint. A UAV free in a step (phase kFreePhase, core/formats.h) is
+// in none of its waves: it flies on its own clock, and the certificate counts nothing it sees
+// (it leaves the cover as the step starts; once no longer free it hovers at its waypoint from the
+// start of the step, having arrived there before). Throughout, a UAV keeps within `tolerance` metres
 // (horizontally) of its reference: the segment between its two waypoints while it flies, its
 // waypoint while it hovers. Altitude is free (gs-verify's model sees from the cell under the UAV).
 //
@@ -121,10 +124,18 @@ class Certifier {
   Certifier& operator=(const Certifier&) = delete;
 
   // The transition from the current waypoints to `targets` (one per UAV), UAV i leaving in wave
-  // phases[i]; nullopt when certified. `step` is only copied into the failure.
+  // phases[i] (kFreePhase: free in the step entered, see the top of this file); nullopt when
+  // certified. `step` is only copied into the failure.
   std::optional<TransitionFailure> check(const std::vector<Point2>& targets, const std::vector<int>& phases,
                                          int step = 0);
-  void advance(const std::vector<Point2>& targets);
+  // Moves the ideal state to `targets`; only whether each phase is kFreePhase is read.
+  void advance(const std::vector<Point2>& targets, const std::vector<int>& phases);
+
+  // Whether UAV `uav` is in the cover now (it is not free). A free UAV's waypoint may be moved: it
+  // is where it will be once no longer free (relocate throws gs::Error for a present UAV or a
+  // point off the map).
+  bool present(size_t uav) const;
+  void relocate(size_t uav, const Point2& to);
 
   // Whether UAV `uav`, hovering at its current waypoint, is guaranteed to see `cell`; and
   // whether it will be, hovering at its target of the transition last checked.

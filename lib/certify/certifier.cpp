@@ -101,10 +101,14 @@ struct Certifier::State {
   int32_t checks = 0;
   int waves = 0;
   std::vector<Point2> where;
+  // rest[i]: what UAV i guarantees hovering at where[i]; it is in the cover only while present[i]
+  // (a free UAV, phase kFreePhase, is absent: the certificate counts nothing it sees).
   std::vector<std::vector<uint32_t>> rest;
-  // The footprints of the transition last checked: to `prepared_for`.
+  std::vector<char> present;
+  // The footprints of the transition last checked: to `prepared_for`, present as `present_after`.
   std::vector<Point2> prepared_for;
-  std::vector<size_t> movers;
+  std::vector<char> prepared_presence, present_after;
+  std::vector<size_t> changed;  // UAVs that move or whose presence changes
   std::vector<std::vector<uint32_t>> along, rest_after;
   std::vector<uint32_t> lost;
 
@@ -125,27 +129,35 @@ struct Certifier::State {
     return seen_from_all(sets, tube_cells(terrain.geo, cols, rows, p, p, options.tolerance));
   }
 
-  void prepare(const std::vector<Point2>& targets) {
+  bool moves(size_t i) const { return prepared_for[i] != where[i]; }
+
+  void prepare(const std::vector<Point2>& targets, const std::vector<int>& phases) {
     if (targets.size() != where.size())
       throw Error("certify", std::to_string(targets.size()) + " waypoints for " + std::to_string(where.size()) + " UAVs");
-    if (targets == prepared_for) return;
+    if (phases.size() != where.size()) throw Error("certify", "one departure phase per UAV is needed");
+    std::vector<char> presence(where.size());
+    for (size_t i = 0; i < where.size(); ++i) presence[i] = phases[i] != kFreePhase;
+    if (targets == prepared_for && presence == prepared_presence) return;
     for (size_t i = 0; i < targets.size(); ++i)
       if (!terrain.height.inside(terrain.geo.cell_of(targets[i])))
         throw Error("certify", "UAV " + std::to_string(i) + ": waypoint (" + shortest(targets[i].x()) + ", " +
                                    shortest(targets[i].y()) + ") is off the map");
-    movers.clear();
+    changed.clear();
     for (size_t i = 0; i < where.size(); ++i)
-      if (targets[i] != where[i]) movers.push_back(i);
+      if (targets[i] != where[i] || presence[i] != present[i]) changed.push_back(i);
     along.resize(where.size());
     rest_after.resize(where.size());
-    parallel_for(movers.size(), options.threads, [&](size_t k) {
-      const size_t i = movers[k];
-      rest_after[i] = rest_at(targets[i]);
+    parallel_for(changed.size(), options.threads, [&](size_t k) {
+      const size_t i = changed[k];
+      rest_after[i] = targets[i] != where[i] ? rest_at(targets[i]) : rest[i];
       along[i].clear();
-      if (std::hypot(targets[i].x() - where[i].x(), targets[i].y() - where[i].y()) <= longest_useful)
+      if (presence[i] && targets[i] != where[i] &&
+          std::hypot(targets[i].x() - where[i].x(), targets[i].y() - where[i].y()) <= longest_useful)
         along[i] = seen_from_all(sets, tube_cells(terrain.geo, cols, rows, where[i], targets[i], options.tolerance));
     });
     prepared_for = targets;
+    prepared_presence = presence;
+    present_after = std::move(presence);
   }
 };
 
@@ -164,6 +176,7 @@ Certifier::Certifier(const visibility::DetectionSets& sets, const std::vector<Po
       throw Error("certify", "UAV " + std::to_string(i) + ": start (" + shortest(start[i].x()) + ", " +
                                  shortest(start[i].y()) + ") is off the map");
   s.where = start;
+  s.present.assign(start.size(), 1);
   s.rest.resize(start.size());
   parallel_for(start.size(), options.threads, [&](size_t i) { s.rest[i] = s.rest_at(start[i]); });
   for (const auto& r : s.rest) s.cover.add(r);
@@ -177,38 +190,52 @@ Certifier::~Certifier() = default;
 std::optional<TransitionFailure> Certifier::check(const std::vector<Point2>& targets, const std::vector<int>& phases,
                                                   int step) {
   State& s = *state_;
-  s.prepare(targets);
-  if (s.movers.empty()) return std::nullopt;
-  if (phases.size() != s.where.size()) throw Error("certify", "one departure phase per UAV is needed");
+  s.prepare(targets, phases);
+  if (s.changed.empty()) return std::nullopt;
+  // Flying in its wave: present before and after, and moving. A UAV that becomes free leaves as
+  // the transition starts; one that stops being free hovers at its waypoint from the start (the
+  // protocol: the step starts once it has arrived there), and flies from there in its wave.
+  auto flies = [&](size_t i) { return s.present_after[i] && s.moves(i); };
   int last_phase = 0;
-  for (size_t i : s.movers) last_phase = std::max(last_phase, phases[i]);
+  for (size_t i : s.changed)
+    if (flies(i)) last_phase = std::max(last_phase, phases[i]);
   const int32_t id = ++s.checks;
   s.bound = s.ideal;
   uint32_t order = 0;  // the floods' reach order within this check (reached_order)
+  uint8_t wave = 0;
+  auto stamp = [&](uint32_t c, uint32_t from) {
+    s.reached_check.data[c] = id;
+    s.reached_wave.data[c] = wave;
+    s.reached_order.data[c] = ++order;
+    s.reached_from.data[c] = from;
+  };
+  s.lost.clear();
+  for (size_t i : s.changed) {
+    if (s.present[i] && !s.present_after[i]) s.cover.remove(s.rest[i], s.lost);
+    if (!s.present[i] && s.present_after[i]) {
+      s.cover.add(s.rest[i]);
+      BoundState::clear_covered(s.bound, s.rest[i]);
+    }
+  }
+  s.cover.flood(s.bound, s.lost, stamp);
   for (int p = 0; p <= last_phase; ++p) {
     bool any = false;
     // During the wave its UAVs guarantee only what they see from everywhere along their tubes.
     s.lost.clear();
-    for (size_t i : s.movers)
-      if (phases[i] == p) {
+    for (size_t i : s.changed)
+      if (flies(i) && phases[i] == p) {
         any = true;
         s.cover.remove(s.rest[i], s.lost);
         s.cover.add(s.along[i]);
       }
     if (!any) continue;
     ++s.waves;
-    const uint8_t wave = static_cast<uint8_t>(std::min(p, 255));
-    auto stamp = [&](uint32_t c, uint32_t from) {
-      s.reached_check.data[c] = id;
-      s.reached_wave.data[c] = wave;
-      s.reached_order.data[c] = ++order;
-      s.reached_from.data[c] = from;
-    };
+    wave = static_cast<uint8_t>(std::min(p, 255));
     s.cover.flood(s.bound, s.lost, stamp);
     // At its end they hover at their new waypoints.
     s.lost.clear();
-    for (size_t i : s.movers)
-      if (phases[i] == p) {
+    for (size_t i : s.changed)
+      if (flies(i) && phases[i] == p) {
         s.cover.remove(s.along[i], s.lost);
         s.cover.add(s.rest_after[i]);
         BoundState::clear_covered(s.bound, s.rest_after[i]);
@@ -218,16 +245,17 @@ std::optional<TransitionFailure> Certifier::check(const std::vector<Point2>& tar
   // The ideal state after the jump, compared on a copy; then the cover is put back as it was.
   Grid<uint8_t> jumped = s.ideal;
   s.lost.clear();
-  for (size_t i : s.movers) {
-    for (uint32_t c : s.rest[i])
-      if (!s.cover.covered(c)) s.lost.push_back(c);
-    BoundState::clear_covered(jumped, s.rest_after[i]);
+  for (size_t i : s.changed) {
+    if (s.present[i])
+      for (uint32_t c : s.rest[i])
+        if (!s.cover.covered(c)) s.lost.push_back(c);
+    if (s.present_after[i]) BoundState::clear_covered(jumped, s.rest_after[i]);
   }
   s.cover.flood(jumped, s.lost, [](uint32_t, uint32_t) {});
   std::vector<uint32_t> ignored;
-  for (size_t i : s.movers) {
-    s.cover.remove(s.rest_after[i], ignored);
-    s.cover.add(s.rest[i]);
+  for (size_t i : s.changed) {
+    if (s.present_after[i]) s.cover.remove(s.rest_after[i], ignored);
+    if (s.present[i]) s.cover.add(s.rest[i]);
   }
   size_t leaked = 0, first = 0;
   auto allowed = [&](size_t c) { return jumped.data[c] != 0; };  // the next ideal state
@@ -256,29 +284,32 @@ std::optional<TransitionFailure> Certifier::check(const std::vector<Point2>& tar
   f.door_position = s.terrain.geo.cell_centre(f.door);
   f.wave = s.reached_check.data[first] == id ? s.reached_wave.data[first] : 0;
   std::vector<std::pair<double, int>> near;
-  for (size_t i : s.movers)
-    if (phases[i] == f.wave)
+  for (size_t i : s.changed)
+    if (flies(i) && phases[i] == f.wave)
       near.push_back({point_segment_distance(f.position, s.where[i], targets[i]), static_cast<int>(i)});
   std::sort(near.begin(), near.end());
   for (size_t k = 0; k < near.size() && k < 2; ++k) f.uavs.push_back(near[k].second);
   return f;
 }
 
-void Certifier::advance(const std::vector<Point2>& targets) {
+void Certifier::advance(const std::vector<Point2>& targets, const std::vector<int>& phases) {
   State& s = *state_;
-  s.prepare(targets);
+  s.prepare(targets, phases);
   s.lost.clear();
-  for (size_t i : s.movers) {
-    s.cover.remove(s.rest[i], s.lost);
-    s.cover.add(s.rest_after[i]);
+  for (size_t i : s.changed) {
+    if (s.present[i]) s.cover.remove(s.rest[i], s.lost);
+    if (s.present_after[i]) s.cover.add(s.rest_after[i]);
   }
-  for (size_t i : s.movers) BoundState::clear_covered(s.ideal, s.rest_after[i]);
+  for (size_t i : s.changed)
+    if (s.present_after[i]) BoundState::clear_covered(s.ideal, s.rest_after[i]);
   s.cover.flood(s.ideal, s.lost, [](uint32_t, uint32_t) {});
-  for (size_t i : s.movers) {
+  for (size_t i : s.changed) {
     s.rest[i] = std::move(s.rest_after[i]);
     s.where[i] = targets[i];
+    s.present[i] = s.present_after[i];
   }
   s.prepared_for.clear();
+  s.prepared_presence.clear();
 }
 
 namespace {
@@ -289,14 +320,28 @@ bool holds(const std::vector<uint32_t>& sorted, Cell c, int cols) {
 
 bool Certifier::sees_now(size_t uav, Cell cell) const {
   const State& s = *state_;
-  return uav < s.rest.size() && holds(s.rest[uav], cell, s.cols);
+  return uav < s.rest.size() && s.present[uav] && holds(s.rest[uav], cell, s.cols);
 }
 
 bool Certifier::sees_after(size_t uav, Cell cell) const {
   const State& s = *state_;
-  if (uav >= s.rest_after.size() || s.prepared_for.empty()) return false;
+  if (uav >= s.rest_after.size() || s.prepared_for.empty() || !s.present_after[uav]) return false;
   if (s.prepared_for[uav] == s.where[uav]) return holds(s.rest[uav], cell, s.cols);
   return holds(s.rest_after[uav], cell, s.cols);
+}
+
+bool Certifier::present(size_t uav) const { return uav < state_->present.size() && state_->present[uav]; }
+
+void Certifier::relocate(size_t uav, const Point2& to) {
+  State& s = *state_;
+  if (uav >= s.where.size() || s.present[uav]) throw Error("certify", "only a free UAV may be relocated");
+  if (!s.terrain.height.inside(s.terrain.geo.cell_of(to)))
+    throw Error("certify", "UAV " + std::to_string(uav) + ": relocated off the map");
+  if (to == s.where[uav]) return;
+  s.where[uav] = to;
+  s.rest[uav] = s.rest_at(to);
+  s.prepared_for.clear();
+  s.prepared_presence.clear();
 }
 
 size_t Certifier::free_cells() const {
@@ -346,12 +391,17 @@ CertificateReport certify_plan(const visibility::DetectionSets& sets, const Plan
   report.free_cells = certifier.free_cells();
   std::vector<int> phases(n);
   std::vector<Point2> previous = start;
+  std::vector<char> free(n, 0), was_free(n, 0);
   for (size_t t = launched ? 0 : 1; t < steps; ++t) {
     report_progress(options.progress, t, steps);
     std::vector<Point2> targets = waypoints_of(t);
-    if (targets == previous) continue;  // nobody moves: nothing to certify
+    for (size_t i = 0; i < n; ++i) {
+      phases[i] = plan.uavs[i].phase.empty() ? 0 : plan.uavs[i].phase[t];
+      free[i] = phases[i] == kFreePhase;
+    }
+    if (targets == previous && free == was_free) continue;  // nobody moves: nothing to certify
+    was_free = free;
     ++report.transitions;
-    for (size_t i = 0; i < n; ++i) phases[i] = plan.uavs[i].phase.empty() ? 0 : plan.uavs[i].phase[t];
     if (std::optional<TransitionFailure> f = certifier.check(targets, phases, static_cast<int>(t))) {
       ++report.failure_count;
       report.failed_cells += f->cells;
@@ -359,7 +409,7 @@ CertificateReport certify_plan(const visibility::DetectionSets& sets, const Plan
     } else {
       ++report.certified;
     }
-    certifier.advance(targets);
+    certifier.advance(targets, phases);
     previous = std::move(targets);
   }
   report.waves = certifier.waves_checked();

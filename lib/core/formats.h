@@ -152,9 +152,16 @@ struct UavPlan {
   std::vector<double> planned_arrival; // seconds from mission start, one per step
   std::vector<int> pose;               // index into PoseStep::poses, -1 when holding
   // Departure phase in each step: 0 leaves when the step starts; p > 0 leaves once every UAV with
-  // a lower phase in that step has arrived (make before break: it waits for its replacement).
+  // a lower phase in that step has arrived (make before break: it waits for its replacement);
+  // kFreePhase: the UAV is free in that step (a free flight, below).
   std::vector<int> phase;
 };
+
+// A UAV free in steps f..g (phase kFreePhase; it has no pose there) flies from its step-(f−1)
+// waypoint to its step-g waypoint on its own clock: it may leave once step f starts, it is outside
+// the protocol's waves and its tolerance, and the certificate counts nothing it sees. Step g+1
+// starts only once it has arrived (docs/certificate.md, "Free flights").
+inline constexpr int kFreePhase = -1;
 
 // Whether a UAV flies its transfer into a step in lockstep with the other UAVs of its departure
 // phase (core/motion.h: GroupTiming): it holds a pose of the lines both before and after, i.e. it
@@ -198,8 +205,8 @@ struct Plan {
   std::optional<PlanCertificate> certificate;  // absent when gs-assign did not certify
   std::string cover;  // the poses' candidate it was planned from (PoseSet::method); "" if not recorded
   PlanTrajectory trajectory;  // absent in the file: stop-and-go
-  // How UAVs without a pose fly to their next one (assign.h: AssignOptions::spread_fly_ahead):
-  // "direct" or "spread"; "" if not recorded.
+  // How UAVs without a pose fly to their next one (assign.h: AssignOptions::fly_ahead):
+  // "direct", "spread" or "free"; "" if not recorded.
   std::string fly_ahead;
 };
 

@@ -382,7 +382,8 @@ Plan read_plan_body(const JsonView& root) {
   if (auto cover = root.optional("cover")) p.cover = cover->string();
   if (auto f = root.optional("fly_ahead")) {
     p.fly_ahead = f->string();
-    if (p.fly_ahead != "direct" && p.fly_ahead != "spread") f->fail("must be \"direct\" or \"spread\"");
+    if (p.fly_ahead != "direct" && p.fly_ahead != "spread" && p.fly_ahead != "free")
+      f->fail("must be \"direct\", \"spread\" or \"free\"");
   }
   if (auto t = root.optional("trajectory")) {
     t->only_keys({"mode", "flown_through", "slowed", "stopped", "stop_and_go_time"});
@@ -414,7 +415,7 @@ Plan read_plan_body(const JsonView& root) {
     plan.planned_arrival = read_array<double>(u["planned_arrival"], [](const JsonView& v) { return v.non_negative(); });
     plan.pose = read_array<int>(u["pose"], [](const JsonView& v) { return static_cast<int>(v.integer_in(-1, 1 << 30)); });
     if (auto phase = u.optional("phase"))
-      plan.phase = read_array<int>(*phase, [](const JsonView& v) { return static_cast<int>(v.integer_in(0, 1 << 20)); });
+      plan.phase = read_array<int>(*phase, [](const JsonView& v) { return static_cast<int>(v.integer_in(kFreePhase, 1 << 20)); });
     else
       plan.phase.assign(plan.waypoints.size(), 0);
     if (i == 0) steps = plan.waypoints.size();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <utility>
 
 #include "core/error.h"
@@ -188,6 +189,7 @@ struct Problem {
   std::vector<std::vector<Legs>> legs;    // [step][uav]
   std::vector<std::vector<Transfer>> transfers;  // [step][uav], as stop-and-go flight flies them
   std::vector<std::vector<Point3>> from;  // [step][uav]
+  std::vector<std::vector<char>> free;    // [step][uav]: free in that step (no legs in the run)
 
   const Point3& to(size_t k, size_t i) const { return plan.uavs[i].waypoints[k]; }
   // Whether UAV i can fly through the waypoint between steps k and k+1: one straight leg on each
@@ -213,6 +215,19 @@ struct Crossing {
   bool stop = false;  // it stops at the waypoint, just in time (stop_offset)
   bool hold = false;  // it stops and rests a whole averaging window (a turn back needs that)
 };
+
+// A UAV that leaves the run for a free flight after its first step and is back before its last: the
+// boundary after its free flight's last step (the first such UAV's), where the run must stop.
+std::optional<size_t> comes_back(const Problem& pb, size_t first, size_t last) {
+  for (size_t i = 0; i < pb.n; ++i)
+    for (size_t k = first + 1; k < last; ++k) {
+      if (!pb.free[k][i] || pb.free[k - 1][i]) continue;
+      size_t g = k;
+      while (g < last && pb.free[g + 1][i]) ++g;
+      if (g < last) return g;
+    }
+  return std::nullopt;
+}
 
 struct Violation {
   size_t boundary = 0, uav = 0;
@@ -309,7 +324,15 @@ Built build_run(const Problem& pb, size_t first, size_t last, const std::vector<
   };
   for (size_t i = 0; i < n; ++i) {
     RawPath raw;
-    Eigen::Vector3d at(pb.from[first][i].x, pb.from[first][i].y, pb.from[first][i].z);
+    // A UAV free as the run starts rests, in the run, where its free flight ends: it is there before
+    // the step that needs it starts (gs-fly flies it its own way until then).
+    Point3 origin = pb.from[first][i];
+    if (pb.free[first][i]) {
+      size_t g = first;
+      while (g + 1 < pb.steps && pb.free[g + 1][i]) ++g;
+      origin = pb.to(g, i);
+    }
+    Eigen::Vector3d at(origin.x, origin.y, origin.z);
     raw.time.push_back(0);
     raw.position.push_back(at);
     struct Piece {  // [t0, t1) at constant velocity, for the acceleration check
@@ -405,6 +428,94 @@ Built build_run(const Problem& pb, size_t first, size_t last, const std::vector<
 
 }  // namespace
 
+double settle_time(const MotionLimits& limits) {
+  return std::max(limits.max_speed / limits.max_acceleration, kMinimumWindow) + limits.rise_time;
+}
+
+namespace {
+
+// Mission times of `plan` flown as `smooth` says (stop-and-go outside its runs), free flights
+// included (core/formats.h: kFreePhase): a free flight leaves as its first step starts, and the
+// step after its last starts only once it has arrived. `late`: the boundaries inside runs where a
+// free flight would arrive less than `margin` before the next step starts (a run cannot wait).
+struct Timeline {
+  std::vector<std::vector<double>> arrival;  // [uav][step]
+  double end = 0;
+  std::vector<size_t> late;
+};
+
+Timeline timeline_of(const Plan& plan, const Terrain25D& terrain, const MotionLimits& limits,
+                     const SmoothTrajectory& smooth, double margin) {
+  const size_t n = plan.uavs.size();
+  const size_t steps = n == 0 ? 0 : plan.uavs.front().waypoints.size();
+  if (!smooth.run_of_step.empty() && smooth.run_of_step.size() != steps)
+    throw Error("trajectory", "the smooth trajectory is not the plan's");
+  auto run_of = [&](size_t k) { return smooth.run_of_step.empty() ? -1 : smooth.run_of_step[k]; };
+  auto free = [&](size_t i, size_t k) { return !plan.uavs[i].phase.empty() && plan.uavs[i].phase[k] == kFreePhase; };
+  auto from = [&](size_t i, size_t k) -> const Point3& {
+    const UavPlan& u = plan.uavs[i];
+    return k > 0 ? u.waypoints[k - 1] : (plan.launch.empty() ? u.waypoints[0] : plan.launch[i]);
+  };
+  Timeline tl;
+  tl.arrival.assign(n, std::vector<double>(steps, 0.0));
+  std::vector<double> free_arrival(n, 0.0);
+  auto launch_free = [&](size_t k, double at) {
+    for (size_t i = 0; i < n; ++i) {
+      if (!free(i, k) || (k > 0 && free(i, k - 1))) continue;
+      size_t g = k;
+      while (g + 1 < steps && free(i, g + 1)) ++g;
+      free_arrival[i] = at + plan_transfer(from(i, k), plan.uavs[i].waypoints[g], terrain, limits).duration();
+    }
+  };
+  auto gate = [&](size_t k) {
+    double t = 0;
+    for (size_t i = 0; i < n && k > 0; ++i)
+      if (free(i, k - 1) && !free(i, k)) t = std::max(t, free_arrival[i]);
+    return t;
+  };
+  double start = 0;
+  std::vector<Transfer> transfers(n);
+  std::vector<int> phase(n);
+  std::vector<char> lockstep(n);
+  std::vector<double> arrival;
+  for (size_t k = 0; k < steps;) {
+    start = std::max(start, gate(k));
+    if (run_of(k) >= 0) {
+      const SmoothRun& run = smooth.runs[static_cast<size_t>(run_of(k))];
+      for (size_t j = run.first; j <= run.last; ++j) {
+        const double begins = j == run.first ? start : start + run.reach[j - 1 - run.first];
+        if (j > run.first && gate(j) + margin > begins) tl.late.push_back(j - 1);
+        // Inside a run a UAV is within the tolerance of its waypoint when the step starts, not yet
+        // at rest: its free flight leaves once the filters have settled.
+        launch_free(j, j == run.first ? begins : begins + settle_time(limits));
+        for (size_t i = 0; i < n; ++i)
+          tl.arrival[i][j] = free(i, j) ? free_arrival[i]
+                                        : start + (j < run.last ? run.reach[j - run.first] : run.arrival[i]);
+      }
+      start += run.reach.back();
+      k = run.last + 1;
+      continue;
+    }
+    launch_free(k, start);
+    for (size_t i = 0; i < n; ++i) {
+      const UavPlan& u = plan.uavs[i];
+      transfers[i] = plan_transfer(from(i, k), u.waypoints[k], terrain, limits);
+      phase[i] = u.phase.empty() ? 0 : u.phase[k];
+      lockstep[i] = k > 0 && u.pose.size() == steps && flies_in_lockstep(u.pose[k - 1], u.pose[k]);
+    }
+    const double next = wave_arrivals(start, transfers, phase, lockstep, &arrival);
+    for (size_t i = 0; i < n; ++i) tl.arrival[i][k] = free(i, k) ? free_arrival[i] : arrival[i];
+    start = next;
+    ++k;
+  }
+  tl.end = start;
+  for (size_t i = 0; i < n && steps > 0; ++i)
+    if (free(i, steps - 1)) tl.end = std::max(tl.end, free_arrival[i]);
+  return tl;
+}
+
+}  // namespace
+
 SmoothTrajectory smooth_trajectory(const Plan& plan, const Terrain25D& terrain, const MotionLimits& limits) {
   Problem pb(plan, limits);
   pb.n = plan.uavs.size();
@@ -434,14 +545,17 @@ SmoothTrajectory smooth_trajectory(const Plan& plan, const Terrain25D& terrain, 
   pb.legs.assign(pb.steps, std::vector<Legs>(pb.n));
   pb.transfers.assign(pb.steps, std::vector<Transfer>(pb.n));
   pb.from.assign(pb.steps, std::vector<Point3>(pb.n));
+  pb.free.assign(pb.steps, std::vector<char>(pb.n, 0));
   std::vector<char> single(pb.steps, 1);
   for (size_t k = 0; k < pb.steps; ++k)
     for (size_t i = 0; i < pb.n; ++i) {
       const UavPlan& u = plan.uavs[i];
       pb.from[k][i] = k > 0 ? u.waypoints[k - 1] : (plan.launch.empty() ? u.waypoints[0] : plan.launch[i]);
-      pb.transfers[k][i] = plan_transfer(pb.from[k][i], u.waypoints[k], terrain, limits);
+      pb.free[k][i] = !u.phase.empty() && u.phase[k] == kFreePhase;
+      // A free UAV has no part in the run's steps (its free flight is its own, free_flights()).
+      pb.transfers[k][i] = plan_transfer(pb.from[k][i], pb.free[k][i] ? pb.from[k][i] : u.waypoints[k], terrain, limits);
       pb.legs[k][i] = legs_of(pb.transfers[k][i], terrain, limits);
-      if (!u.phase.empty() && u.phase[k] != 0) single[k] = 0;
+      if (!u.phase.empty() && u.phase[k] > 0) single[k] = 0;
     }
   // Boundaries between single-wave steps are flown through. Where a UAV fails a check there, its
   // speed through that waypoint is lowered, then it stops there; should even that fail, every
@@ -457,6 +571,10 @@ SmoothTrajectory smooth_trajectory(const Plan& plan, const Terrain25D& terrain, 
   std::vector<std::vector<Crossing>> crossing(pb.steps, std::vector<Crossing>(pb.n));
   constexpr double kSlowdown = 0.6, kSlowest = 0.05;
   std::map<std::pair<size_t, size_t>, SmoothRun> done;
+  // Free flights end before the step that needs them starts; inside a run that cannot wait, with
+  // the filters' length to spare (the UAV settles on its waypoint), or the run stops there.
+  const double free_margin = 2 * pb.half;
+  for (;;) {
   for (bool again = true; again;) {
     again = false;
     for (size_t k = 0; k + 1 < pb.steps;) {
@@ -466,6 +584,15 @@ SmoothTrajectory smooth_trajectory(const Plan& plan, const Terrain25D& terrain, 
       }
       size_t last = k + 1;
       while (last + 1 < pb.steps && through[last]) ++last;
+      // A UAV that leaves the run for a free flight and comes back within it would have to jump in
+      // the run's path: the run stops where the free flight ends.
+      if (const std::optional<size_t> b = comes_back(pb, k, last)) {
+        through[*b] = 0;
+        ++out.split;
+        again = true;
+        k = last + 1;
+        continue;
+      }
       if (!done.count({k, last})) {
         Built b = build_run(pb, k, last, crossing);
         if (b.violations.empty()) {
@@ -504,56 +631,42 @@ SmoothTrajectory smooth_trajectory(const Plan& plan, const Terrain25D& terrain, 
     }
     return time;
   };
+  SmoothTrajectory result;
+  result.split = out.split;
+  result.run_of_step.assign(pb.steps, -1);
   for (auto& [range, run] : done) {
+    bool current = true;  // not split since it was built
+    for (size_t k = range.first; k < range.second; ++k) current = current && through[k];
+    if (!current || (range.second + 1 < pb.steps && through[range.second]) ||
+        (range.first > 0 && through[range.first - 1]))
+      continue;
     if (run.reach.back() >= stop_and_go(range.first, range.second)) {
-      out.stopped_runs += 1;
+      result.stopped_runs += 1;
       continue;
     }
-    for (size_t k = range.first; k <= range.second; ++k) out.run_of_step[k] = static_cast<int>(out.runs.size());
+    for (size_t k = range.first; k <= range.second; ++k) result.run_of_step[k] = static_cast<int>(result.runs.size());
     for (size_t k = range.first; k < range.second; ++k) {
       bool slowed = false;
       for (size_t i = 0; i < pb.n; ++i) slowed = slowed || crossing[k][i].factor < 1 || crossing[k][i].stop;
-      out.slowed += slowed;
+      result.slowed += slowed;
     }
-    out.flown_through += range.second - range.first;
-    out.runs.push_back(std::move(run));
+    result.flown_through += range.second - range.first;
+    result.runs.push_back(run);
   }
-  return out;
+  const std::vector<size_t> late = timeline_of(plan, terrain, limits, result, free_margin).late;
+  if (late.empty()) return result;
+  for (size_t b : late)
+    if (through[b]) {
+      through[b] = 0;
+      ++out.split;
+    }
+  }
 }
 
 void time_plan(Plan& plan, const Terrain25D& terrain, const MotionLimits& limits, const SmoothTrajectory& smooth) {
-  const size_t n = plan.uavs.size();
-  const size_t steps = n == 0 ? 0 : plan.uavs.front().waypoints.size();
-  if (!smooth.run_of_step.empty() && smooth.run_of_step.size() != steps)
-    throw Error("trajectory", "the smooth trajectory is not the plan's");
-  auto run_of = [&](size_t k) { return smooth.run_of_step.empty() ? -1 : smooth.run_of_step[k]; };
-  double start = 0;
-  std::vector<Transfer> transfers(n);
-  std::vector<int> phase(n);
-  std::vector<char> lockstep(n);
-  std::vector<double> arrival;
-  for (size_t k = 0; k < steps;) {
-    if (run_of(k) >= 0) {
-      const SmoothRun& run = smooth.runs[static_cast<size_t>(run_of(k))];
-      for (size_t j = run.first; j <= run.last; ++j)
-        for (size_t i = 0; i < n; ++i)
-          plan.uavs[i].planned_arrival[j] = start + (j < run.last ? run.reach[j - run.first] : run.arrival[i]);
-      start += run.reach.back();
-      k = run.last + 1;
-      continue;
-    }
-    for (size_t i = 0; i < n; ++i) {
-      const UavPlan& u = plan.uavs[i];
-      const Point3 from = k > 0 ? u.waypoints[k - 1] : (plan.launch.empty() ? u.waypoints[0] : plan.launch[i]);
-      transfers[i] = plan_transfer(from, u.waypoints[k], terrain, limits);
-      phase[i] = u.phase.empty() ? 0 : u.phase[k];
-      lockstep[i] = k > 0 && u.pose.size() == steps && flies_in_lockstep(u.pose[k - 1], u.pose[k]);
-    }
-    start = wave_arrivals(start, transfers, phase, lockstep, &arrival);
-    for (size_t i = 0; i < n; ++i) plan.uavs[i].planned_arrival[k] = arrival[i];
-    ++k;
-  }
-  plan.planned_mission_time = start;
+  const Timeline tl = timeline_of(plan, terrain, limits, smooth, 0);
+  for (size_t i = 0; i < plan.uavs.size(); ++i) plan.uavs[i].planned_arrival = tl.arrival[i];
+  plan.planned_mission_time = tl.end;
 }
 
 }  // namespace gs

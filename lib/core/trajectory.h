@@ -100,6 +100,11 @@ SmoothTrajectory smooth_trajectory(const Plan& plan, const Terrain25D& terrain, 
 // step_timings). An empty `smooth` times the whole plan stop-and-go.
 void time_plan(Plan& plan, const Terrain25D& terrain, const MotionLimits& limits, const SmoothTrajectory& smooth);
 
+// How long a smooth run's reference takes to come to rest once its raw path has stopped (the two
+// averages' length). A free flight (core/formats.h: kFreePhase) that begins at an inner step of a
+// run leaves this long after the step starts, the UAV then at rest.
+double settle_time(const MotionLimits& limits);
+
 // Arrivals of one step flown stop-and-go from `start`: wave by wave in departure phase order,
 // the barrier of each phase in lockstep. Returns the step's end (the last arrival, ≥ start).
 double wave_arrivals(double start, const std::vector<Transfer>& transfers, const std::vector<int>& phase,

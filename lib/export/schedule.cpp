@@ -46,8 +46,10 @@ Schedule schedule_of(const Plan& plan, const std::string& name) {
     s.uavs[i].start = plan.launch.empty() ? plan.uavs[i].waypoints.front() : plan.launch[i];
   double start = 0;
   for (size_t t = 0; t < steps; ++t) {
+    // A UAV free in step t (core/formats.h: kFreePhase) does not hold it back: it flies on.
     if (t > 0)
-      for (size_t j = 0; j < n; ++j) start = std::max(start, plan.uavs[j].planned_arrival[t - 1]);
+      for (size_t j = 0; j < n; ++j)
+        if (phase(j, t) != kFreePhase) start = std::max(start, plan.uavs[j].planned_arrival[t - 1]);
     s.step_start.push_back(start);
     for (size_t i = 0; i < n; ++i) {
       ScheduledStep step;
@@ -57,8 +59,10 @@ Schedule schedule_of(const Plan& plan, const std::string& name) {
       const Point3& from = t == 0 ? s.uavs[i].start : plan.uavs[i].waypoints[t - 1];
       step.moves = !(from == step.waypoint);
       step.depart = start;
+      // A free flight departs as its first step starts; its later steps repeat that departure.
+      if (step.wave == kFreePhase && t > 0 && phase(i, t - 1) == kFreePhase) step.depart = s.uavs[i].steps[t - 1].depart;
       for (size_t j = 0; j < n; ++j) {
-        if (phase(j, t) >= step.wave) continue;
+        if (phase(j, t) == kFreePhase || phase(j, t) >= step.wave) continue;
         step.depart = std::max(step.depart, plan.uavs[j].planned_arrival[t]);
         const Point3& jfrom = t == 0 ? s.uavs[j].start : plan.uavs[j].waypoints[t - 1];
         if (!(jfrom == plan.uavs[j].waypoints[t])) step.waits_for.push_back(static_cast<int>(j));

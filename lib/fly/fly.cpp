@@ -67,6 +67,11 @@ struct Uav {
   GroupTiming group;  // how its transfer is timed (core/motion.h: step_timings)
   double transfer_start = 0;  // +inf while it waits for its departure phase
   int phase = 0;
+  // Free in this step (core/formats.h: kFreePhase): it flies `transfer` from `transfer_start` on its
+  // own clock, outside the waves; `gates`: the next step waits for it (it is needed there).
+  bool free = false;
+  bool gates = false;
+  size_t free_last = 0;  // the last step of its free flight
   bool reached = false;
   double distance = 0;
   double waiting = 0;
@@ -120,7 +125,7 @@ FlightResult fly_plan(const Plan& plan, const Terrain25D& terrain, const Mission
   auto release = [&](double t) {
     int lowest_open = std::numeric_limits<int>::max();
     for (const Uav& u : uavs)
-      if (!u.reached) lowest_open = std::min(lowest_open, u.phase);
+      if (!u.reached && !u.free) lowest_open = std::min(lowest_open, u.phase);
     bool any = false;
     for (Uav& u : uavs)
       if (u.transfer_start == waiting_phase && u.phase <= lowest_open) {
@@ -134,13 +139,32 @@ FlightResult fly_plan(const Plan& plan, const Terrain25D& terrain, const Mission
     const int r = smooth.run_of_step.empty() ? -1 : smooth.run_of_step[step];
     run = r >= 0 ? &smooth.runs[static_cast<size_t>(r)] : nullptr;
     if (run && step == run->first) run_start = t;
+    auto phase_of = [&](size_t i, size_t k) { return plan.uavs[i].phase.empty() ? 0 : plan.uavs[i].phase[k]; };
     for (size_t i = 0; i < n; ++i) {
+      Uav& u = uavs[i];
       const Point3 from = step == 0 ? (plan.launch.empty() ? plan.uavs[i].waypoints[0] : plan.launch[i])
                                     : plan.uavs[i].waypoints[step - 1];
-      uavs[i].transfer = plan_transfer(from, plan.uavs[i].waypoints[step], terrain, limits);
-      uavs[i].phase = plan.uavs[i].phase.empty() ? 0 : plan.uavs[i].phase[step];
-      uavs[i].transfer_start = waiting_phase;
-      uavs[i].reached = false;
+      const bool was_free = step > 0 && u.free;
+      u.phase = phase_of(i, step);
+      u.free = u.phase == kFreePhase;
+      if (u.free) {
+        // A free flight leaves as its first step starts, for the waypoint of its last.
+        size_t last = step;
+        while (last + 1 < steps && phase_of(i, last + 1) == kFreePhase) ++last;
+        if (!was_free) {
+          u.transfer = plan_transfer(from, plan.uavs[i].waypoints[last], terrain, limits);
+          // Inside a run the UAV is near its waypoint, not yet at rest (core/trajectory.h).
+          u.transfer_start = t + (run && step > run->first ? settle_time(limits) : 0.0);
+        }
+        u.gates = last == step;
+        u.free_last = last;
+        u.reached = !u.gates;
+        if (u.reached) result.arrival[i][step] = u.transfer_start + u.transfer.duration();
+        continue;
+      }
+      u.transfer = plan_transfer(from, plan.uavs[i].waypoints[step], terrain, limits);
+      u.transfer_start = waiting_phase;
+      u.reached = false;
     }
     // The barrier's UAVs of one departure phase fly their transfers in lockstep, as planned.
     std::vector<Transfer> transfers(n);
@@ -153,21 +177,31 @@ FlightResult fly_plan(const Plan& plan, const Terrain25D& terrain, const Mission
       lockstep[i] = step > 0 && pose.size() == steps && flies_in_lockstep(pose[step - 1], pose[step]);
     }
     const std::vector<GroupTiming> timing = step_timings(transfers, phases, lockstep);
-    for (size_t i = 0; i < n; ++i) uavs[i].group = timing[i];
+    for (size_t i = 0; i < n; ++i)
+      uavs[i].group = uavs[i].free ? group_timing({&uavs[i].transfer}) : timing[i];
     result.step_start[step] = t;
     report_progress(opt.progress, step, steps);
+    // The free flights still on their way that this step's end waits for.
+    double free_deadline = 0;
+    for (const Uav& u : uavs)
+      if (u.free && u.gates)
+        free_deadline = std::max(free_deadline, u.transfer_start + opt.step_time_factor * u.transfer.duration() +
+                                                    opt.step_time_margin);
     if (run) {
-      for (Uav& u : uavs) u.transfer_start = run_start;
-      deadline = run_start + opt.step_time_factor * run->reach.back() + opt.step_time_margin;
+      for (Uav& u : uavs)
+        if (!u.free) u.transfer_start = run_start;
+      deadline = std::max(free_deadline, run_start + opt.step_time_factor * run->reach.back() + opt.step_time_margin);
       return;
     }
-    deadline = t;
+    deadline = std::max(t, free_deadline);
     release(t);
   };
   for (size_t i = 0; i < n; ++i)
     uavs[i].state = hover_at(vec(plan.launch.empty() ? plan.uavs[i].waypoints[0] : plan.launch[i]));
   begin_step(0.0);
 
+  // Waiting: arrived and held by the others (a free flight on its way is not waiting).
+  auto waits = [](const Uav& u, double t) { return u.reached && (!u.free || t >= u.transfer_start + u.transfer.duration()); };
   auto log = [&](double t, bool finished) {
     for (size_t i = 0; i < n; ++i) {
       const auto& s = uavs[i].state;
@@ -181,7 +215,7 @@ FlightResult fly_plan(const Plan& plan, const Terrain25D& terrain, const Mission
       f.roll = rpy.x();
       f.pitch = rpy.y();
       f.yaw = rpy.z();
-      f.waiting = uavs[i].reached && !finished;
+      f.waiting = waits(uavs[i], t) && !finished;
       result.samples.push_back(f);
     }
   };
@@ -198,7 +232,21 @@ FlightResult fly_plan(const Plan& plan, const Terrain25D& terrain, const Mission
       for (size_t i = 0; i < n; ++i) {
         Uav& u = uavs[i];
         const Eigen::Vector3d target = vec(plan.uavs[i].waypoints[step]);
-        if (!u.reached && run && step < run->last) {
+        if (!u.reached && u.free) {
+          // The flight that gates this step's end: arrived once at rest on its waypoint, or, at an
+          // inner boundary of a run (which cannot wait; planned with time to spare), at its time.
+          if (run && step < run->last) {
+            if (t >= run_start + run->reach[step - run->first]) {
+              u.reached = true;
+              result.arrival[i][step] = t;
+              max_deviation = std::max(max_deviation, (u.state.position - target).head<2>().norm());
+            }
+          } else if (t >= u.transfer_start + u.transfer.duration() && (u.state.position - target).squaredNorm() <= tol2 &&
+                     u.state.velocity.squaredNorm() <= speed2) {
+            u.reached = true;
+            result.arrival[i][step] = t;
+          }
+        } else if (!u.reached && run && step < run->last) {
           // An inner step of a run ends at its reach time, every UAV then within the tolerance
           // of its waypoint (the protocol's arrival, recorded with the deviation).
           if (t >= run_start + run->reach[step - run->first]) {
@@ -262,7 +310,15 @@ FlightResult fly_plan(const Plan& plan, const Terrain25D& terrain, const Mission
     // Control and integration over [t, t + dt).
     for (size_t i = 0; i < n; ++i) {
       Uav& u = uavs[i];
+      // A free flight that ends inside a run (it was free as the run began: core/trajectory.h
+      // splits the others): once it has arrived the UAV follows the run's path,
+      // at rest on the same waypoint until its next leg (which the plan starts no earlier than the
+      // filters' length after the arrival; core/trajectory.h), so the switch is seamless even
+      // where that leg begins before the protocol's step does.
+      const bool rejoined =
+          u.free && run && u.free_last < run->last && t >= u.transfer_start + u.transfer.duration();
       auto reference = [&](double at) {
+        if (u.free && !rejoined) return u.transfer.at(at - u.transfer_start);
         return run ? run->paths[i].at(at - run_start) : u.transfer.at(at - u.transfer_start, u.group);
       };
       MotionState ref = reference(t);
@@ -284,7 +340,7 @@ FlightResult fly_plan(const Plan& plan, const Terrain25D& terrain, const Mission
       u.distance += (u.state.position - before).norm();
       max_speed2 = std::max(max_speed2, u.state.velocity.squaredNorm());
       max_acceleration2 = std::max(max_acceleration2, (u.state.velocity - velocity_before).squaredNorm() / (dt * dt));
-      if (u.reached) u.waiting += dt;
+      if (waits(u, t)) u.waiting += dt;
     }
     ++result.physics_steps;
   }

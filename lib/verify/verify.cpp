@@ -215,7 +215,7 @@ std::vector<Trajectory> plan_trajectories(const Plan& plan) {
       throw Error("plan: UAV " + std::to_string(i) +
                   ": waypoints, planned arrivals and phases must have one entry per step");
     for (int p : u.phase)
-      if (p < 0 || static_cast<size_t>(p) > n) throw Error("plan: UAV " + std::to_string(i) + ": bad phase");
+      if (p < kFreePhase || p > static_cast<int>(n)) throw Error("plan: UAV " + std::to_string(i) + ": bad phase");
     for (double a : u.planned_arrival)
       if (!std::isfinite(a) || a < 0) throw Error("plan: UAV " + std::to_string(i) + ": bad planned arrival");
   }
@@ -236,9 +236,23 @@ std::vector<Trajectory> plan_trajectories(const Plan& plan) {
   double start = 0;  // T(k-1): when the last UAV reached its previous waypoint
   for (size_t i = 0; i < n; ++i) visit(i, 0, plan.launch.empty() ? plan.uavs[i].waypoints[0] : plan.launch[i], 0);
   auto phase_of = [&](size_t i, size_t k) { return plan.uavs[i].phase.empty() ? 0 : plan.uavs[i].phase[k]; };
+  auto free = [&](size_t i, size_t k) { return phase_of(i, k) == kFreePhase; };
   for (size_t k = 0; k < steps; ++k) {
     int phases = 0;
     for (size_t i = 0; i < n; ++i) phases = std::max(phases, phase_of(i, k) + 1);
+    // A free flight (core/formats.h) leaves as its first step starts; the step after its last
+    // starts once it has arrived.
+    for (size_t i = 0; i < n; ++i) {
+      const UavPlan& u = plan.uavs[i];
+      if (k > 0 && free(i, k - 1) && !free(i, k)) start = std::max(start, u.planned_arrival[k - 1]);
+    }
+    for (size_t i = 0; i < n; ++i) {
+      if (!free(i, k)) continue;
+      const UavPlan& u = plan.uavs[i];
+      if (k == 0 || !free(i, k - 1))
+        visit(i, start, k == 0 ? (plan.launch.empty() ? u.waypoints[0] : plan.launch[i]) : u.waypoints[k - 1], k);
+      visit(i, std::max(u.planned_arrival[k], start), u.waypoints[k], k);
+    }
     // Phase p leaves once every UAV of a lower phase has arrived.
     double departure = start, end = start;
     for (int p = 0; p < phases; ++p) {

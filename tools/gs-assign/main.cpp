@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
     gs::MissionOptions mission;
     bool no_certify = false;
     std::string trajectory = "smooth";
+    std::string fly_ahead = "best";
   } opt;
   const std::vector<std::string>& keys = gs::stage_parameter_keys("assign");
   return gs::run_tool(
@@ -36,6 +37,12 @@ int main(int argc, char** argv) {
                        "protocol needs no hold) or stop-and-go (a stop at every waypoint)")
             ->check(CLI::IsMember({"smooth", "stop-and-go"}))
             ->capture_default_str();
+        app.add_option("--fly-ahead", opt.fly_ahead,
+                       "How UAVs without a pose fly to their next one (docs/flight.md): direct, spread, "
+                       "free (on their own clock, outside the protocol's waves), or best (each way on the "
+                       "kept cover; the one the certificate ranks first, then the shortest mission)")
+            ->check(CLI::IsMember({"best", "direct", "spread", "free"}))
+            ->capture_default_str();
         gs::add_max_cells_option(app, opt.max_cells);
         gs::add_mission_options(app, opt.mission, keys);
       },
@@ -50,6 +57,9 @@ int main(int argc, char** argv) {
           gs::assign::AssignOptions o;
           o.certify = !opt.no_certify;
           o.trajectory = gs::trajectory_mode(opt.trajectory);
+          o.compare_fly_ahead = opt.fly_ahead == "best";
+          if (opt.fly_ahead == "spread") o.fly_ahead = gs::assign::FlyAhead::spread;
+          if (opt.fly_ahead == "free") o.fly_ahead = gs::assign::FlyAhead::free;
           o.progress = progress.sink();
           return o;
         }(), &tried);
@@ -73,6 +83,7 @@ int main(int argc, char** argv) {
           line += "; covers planned: ";
           for (size_t k = 0; k < tried.size(); ++k) line += (k ? "; " : "") + tried[k];
           line += "; kept " + plan.cover;
+          if (!plan.fly_ahead.empty()) line += " (fly-ahead " + plan.fly_ahead + ")";
         }
         ctx.log(line);
       });

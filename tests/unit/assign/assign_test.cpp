@@ -225,6 +225,74 @@ TEST(AssignPlan, SmoothTimingChangesOnlyTheTimesAndIsNoSlower) {
   }
 }
 
+// Free flights (AssignOptions::fly_ahead = free): the same waypoints as flying ahead directly, but
+// a UAV that flies ahead is free (kFreePhase) in every step between leaving the lines (and holding
+// one step) and its next pose; its flight leaves as the first of them starts, and only the step
+// that needs its pose waits for it. So the mission is never longer.
+TEST(AssignPlan, FreeFlightsHoldOnlyTheStepThatNeedsTheirPose) {
+  const auto terrain = gs::testing::flat_terrain(60, 60, 0.5);
+  const auto m = test_mission();
+  size_t flights = 0, overlapping = 0, shorter = 0;
+  for (uint32_t seed = 1; seed <= 10; ++seed) {
+    const auto poses = gs::testing::random_pose_set(seed, 12, 6, 30.0, 6.0);
+    const auto direct = assign_plan(poses, terrain, m, uncertified());
+    gs::assign::AssignOptions o = uncertified();
+    o.fly_ahead = gs::assign::FlyAhead::free;
+    const auto plan = assign_plan(poses, terrain, m, o);
+    EXPECT_EQ(plan.fly_ahead, "free");
+    EXPECT_EQ(direct.fly_ahead, "direct");
+    EXPECT_LE(plan.planned_mission_time, direct.planned_mission_time + 1e-9) << "seed " << seed;
+    shorter += plan.planned_mission_time < direct.planned_mission_time - 1e-6;
+    const size_t n = plan.uavs.size(), steps = poses.steps.size();
+    ASSERT_EQ(direct.uavs.size(), n);
+    auto is_free = [&](size_t i, size_t k) { return plan.uavs[i].phase[k] == gs::kFreePhase; };
+    for (size_t i = 0; i < n; ++i) {
+      const auto &u = plan.uavs[i], &d = direct.uavs[i];
+      EXPECT_EQ(u.pose, d.pose);
+      for (size_t k = 0; k < steps; ++k) {
+        EXPECT_EQ(u.waypoints[k], d.waypoints[k]) << "seed " << seed << " uav " << i << " step " << k;
+        bool later = false;
+        for (size_t j = k; j < steps; ++j) later = later || u.pose[j] >= 0;
+        const bool ahead = k > 0 && u.pose[k] < 0 && u.pose[k - 1] < 0 && later;
+        EXPECT_EQ(is_free(i, k), ahead) << "seed " << seed << " uav " << i << " step " << k;
+      }
+    }
+    double start = 0, end = 0;
+    for (size_t k = 0; k < steps; ++k) {
+      if (k > 0) {
+        start = 0;
+        for (size_t i = 0; i < n; ++i)
+          if (!is_free(i, k)) start = std::max(start, plan.uavs[i].planned_arrival[k - 1]);
+      }
+      for (size_t i = 0; i < n; ++i) {
+        const auto& u = plan.uavs[i];
+        if (!is_free(i, k)) {
+          EXPECT_GE(u.planned_arrival[k], start - 1e-9) << "seed " << seed << " uav " << i << " step " << k;
+          continue;
+        }
+        if (is_free(i, k - 1)) continue;
+        size_t last = k;
+        while (last + 1 < steps && is_free(i, last + 1)) ++last;
+        ++flights;
+        const double arrive = start + gs::plan_transfer(u.waypoints[k - 1], u.waypoints[last], terrain, m).duration();
+        EXPECT_NEAR(u.planned_arrival[k], arrive, 1e-9);
+        EXPECT_NEAR(u.planned_arrival[last], arrive, 1e-9);
+        overlapping += last > k && [&] {
+          double next = 0;  // the start of step k + 1: before the flight has arrived?
+          for (size_t j = 0; j < n; ++j)
+            if (!is_free(j, k + 1)) next = std::max(next, plan.uavs[j].planned_arrival[k]);
+          return next < arrive - 1e-9;
+        }();
+      }
+    }
+    for (size_t i = 0; i < n; ++i) end = std::max(end, plan.uavs[i].planned_arrival[steps - 1]);
+    EXPECT_NEAR(plan.planned_mission_time, end, 1e-9);
+  }
+  EXPECT_GT(flights, 10u);
+  EXPECT_GT(overlapping, 0u) << "no free flight went on while the next step started: nothing tested";
+  EXPECT_GT(shorter, 0u);
+}
+
 TEST(AssignPlan, EachStepMinimisesTotalTravelTime) {
   auto terrain = gs::testing::flat_terrain(60, 60, 0.5);
   gs::testing::raise_block(terrain, 10, 0, 14, 30, 8.0);  // a ridge worth climbing over

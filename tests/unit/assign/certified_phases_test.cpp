@@ -3,7 +3,10 @@
 // UAV sent to guard the leak's door saves it (certified_with_guards).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "assign/certified_phases.h"
+#include "core/error.h"
 
 #include <memory>
 
@@ -27,7 +30,7 @@ std::unique_ptr<certify::Certifier> swept_to_barrier(const visibility::Detection
   for (double x = 0.6; x <= 4.0 + 1e-9; x += 0.3) {
     const std::vector<Point2> to = {{x, 1.275}, {x, 3.525}, {0.6, 2.4}};
     EXPECT_FALSE(c->check(to, {0, 0, 0})) << "x = " << x;
-    c->advance(to);
+    c->advance(to, {0, 0, 0});
   }
   return c;
 }
@@ -40,7 +43,7 @@ TEST(CertifiedPhases, ReplacementArrivesBeforeTheUavItReplacesLeaves) {
   // UAV 1 may be gone before UAV 2 arrives.
   const std::vector<Point2> from = {{4.2, 1.275}, {4.2, 3.525}, {0.6, 2.4}};
   certifier->check(from, {0, 0, 0});
-  certifier->advance(from);
+  certifier->advance(from, {0, 0, 0});
   const std::vector<Point2> to = {{4.2, 1.275}, {0.6, 2.4}, {4.2, 3.525}};
   ASSERT_TRUE(certifier->check(to, {0, 0, 0}, 7));
   const PhaseRepair r = certified_phases(*certifier, from, to, {0, 0, 0}, 7);
@@ -85,6 +88,45 @@ TEST(CertifiedPhases, AnIdleUavGuardsTheDoorOfASwap) {
   EXPECT_LT(r.phases.phases[2], std::min(r.phases.phases[0], r.phases.phases[1])) << "the guard is in place first";
   // The same transition, checked on its own, is certified: nothing rests on the repair's search.
   EXPECT_FALSE(certifier->check(r.to, r.phases.phases, 9));
+}
+
+// A free UAV (kFreePhase) sent as the guard does not fly in first: its free flight ends at its
+// place, where it hovers from the start of the step, and the swap is certified with it there.
+TEST(CertifiedPhases, AFreeGuardIsInPlaceBeforeTheStep) {
+  Barrier b;
+  visibility::DetectionSets sets(b.terrain, b.sensor);
+  auto certifier = swept_to_barrier(sets);
+  const std::vector<Point2> from = {{4.0, 1.275}, {4.0, 3.525}, {0.6, 2.4}};
+  certifier->advance(from, {0, 0, kFreePhase});  // UAV 2 is free from now on
+  EXPECT_FALSE(certifier->present(2));
+  const std::vector<Point2> to = {{4.0, 3.525}, {4.0, 1.275}, {0.6, 2.4}};
+  const GuardedRepair r = certified_with_guards(*certifier, from, to, {0, 0, kFreePhase}, {0, 0, 1}, 9);
+  EXPECT_FALSE(r.phases.failure);
+  ASSERT_EQ(r.relocated, (std::vector<size_t>{2}));
+  EXPECT_EQ(r.from[2], r.to[2]) << "it does not move in the step";
+  EXPECT_NEAR(r.to[2].x(), 4.0, 1.0);
+  EXPECT_GE(r.phases.phases[2], 0) << "a guard is in the step's waves";
+  EXPECT_FALSE(certifier->check(r.to, r.phases.phases, 9));
+  EXPECT_THROW(certifier->relocate(0, {1.0, 1.0}), gs::Error) << "only a free UAV may be relocated";
+}
+
+// Waves that the certificate does not need are merged; those it needs stay.
+TEST(CertifiedPhases, MergedWavesKeepOnlyTheWavesTheCertificateNeeds) {
+  Barrier b;
+  visibility::DetectionSets sets(b.terrain, b.sensor);
+  auto certifier = swept_to_barrier(sets);
+  // The barrier steps on east: nothing needs an order.
+  const std::vector<Point2> on = {{4.3, 1.275}, {4.3, 3.525}, {0.6, 2.4}};
+  EXPECT_EQ(merged_waves(*certifier, on, {2, 0, 1}, 3), (std::vector<int>{0, 0, 0}));
+  // A replacement must arrive before the UAV it replaces leaves: two waves stay.
+  const std::vector<Point2> from = {{4.2, 1.275}, {4.2, 3.525}, {0.6, 2.4}};
+  certifier->check(from, {0, 0, 0});
+  certifier->advance(from, {0, 0, 0});
+  const std::vector<Point2> to = {{4.2, 1.275}, {0.6, 2.4}, {4.2, 3.525}};
+  const std::vector<int> merged = merged_waves(*certifier, to, {0, 2, 1}, 7);
+  EXPECT_LT(merged[2], merged[1]);
+  EXPECT_FALSE(certifier->check(to, merged, 7));
+  EXPECT_EQ(*std::max_element(merged.begin(), merged.end()), 1) << "the empty wave and the one not needed went";
 }
 
 }  // namespace

@@ -245,14 +245,27 @@ Plan random_plan(std::mt19937& rng, const Terrain25D& t, int uavs, int steps) {
   return plan;
 }
 
-// The incremental engine of certify_plan gives what the formula gives, step by step.
-TEST(Certify, IncrementalEngineMatchesTheFormula) {
-  int failures_seen = 0, certified_seen = 0;
+// The incremental engine of certify_plan gives what the formula gives, step by step. With
+// `free_share` > 0 some UAVs are free in some steps (kFreePhase): the formula then leaves them out
+// of everything while free, and has them hover at their waypoint from the start of the step in
+// which they are back (the protocol: they have arrived before it starts).
+void engine_matches_formula(double free_share) {
+  int failures_seen = 0, certified_seen = 0, free_seen = 0;
   for (uint64_t seed = 1; seed <= 12; ++seed) {
     const Terrain25D t = rough_terrain(seed, 40, 40);
     visibility::DetectionSets sets(t, sensor(1.2));
     std::mt19937 rng(static_cast<uint32_t>(seed * 31));
-    const Plan plan = random_plan(rng, t, 4, 8);
+    Plan plan = random_plan(rng, t, 4, 8);
+    if (free_share > 0) {
+      std::mt19937 pick(static_cast<uint32_t>(seed * 101));
+      std::uniform_real_distribution<double> u(0, 1);
+      for (auto& p : plan.uavs)
+        for (size_t s = 1; s < p.phase.size(); ++s)
+          if (u(pick) < free_share) {
+            p.phase[s] = kFreePhase;
+            ++free_seen;
+          }
+    }
     CertifyOptions options;
     options.tolerance = 0.15;
     options.max_failures = 1000;
@@ -266,20 +279,33 @@ TEST(Certify, IncrementalEngineMatchesTheFormula) {
     Grid<uint8_t> all(t.height.cols, t.height.rows, 1);
     Grid<uint8_t> ideal = wave_bound(sets, all, first, {}, options.tolerance);
     std::vector<int> failed;
+    auto is_free = [&](size_t i, size_t s) { return plan.uavs[i].phase[s] == kFreePhase; };
     for (size_t s = 1; s < steps; ++s) {
       Grid<uint8_t> bound = ideal;
+      bool changed = false;
+      for (size_t i = 0; i < n; ++i) changed = changed || at(i, s) != at(i, s - 1) || is_free(i, s) != is_free(i, s - 1);
+      if (!changed) continue;
+      {
+        // As the step starts: those that become free are gone, those back hover where they are.
+        std::vector<Point2> hovering;
+        for (size_t i = 0; i < n; ++i)
+          if (!is_free(i, s)) hovering.push_back(at(i, s - 1));
+        bound = wave_bound(sets, bound, hovering, {}, options.tolerance);
+      }
       for (int p = 0; p <= 2; ++p) {
         std::vector<Point2> hovering;
         std::vector<Leg> flying;
         for (size_t i = 0; i < n; ++i) {
           const int ph = plan.uavs[i].phase[s];
+          if (ph == kFreePhase) continue;
           if (ph == p && at(i, s) != at(i, s - 1)) flying.push_back({at(i, s - 1), at(i, s)});
           else hovering.push_back(ph < p ? at(i, s) : (ph == p ? at(i, s) : at(i, s - 1)));
         }
         if (!flying.empty()) bound = wave_bound(sets, bound, hovering, flying, options.tolerance);
       }
       std::vector<Point2> now;
-      for (size_t i = 0; i < n; ++i) now.push_back(at(i, s));
+      for (size_t i = 0; i < n; ++i)
+        if (!is_free(i, s)) now.push_back(at(i, s));
       ideal = wave_bound(sets, ideal, now, {}, options.tolerance);
       if (!subset(bound, ideal)) failed.push_back(static_cast<int>(s));
     }
@@ -294,7 +320,14 @@ TEST(Certify, IncrementalEngineMatchesTheFormula) {
   }
   EXPECT_GT(failures_seen, 0);
   EXPECT_GT(certified_seen, 0);
+  if (free_share > 0) {
+    EXPECT_GT(free_seen, 20);
+  }
 }
+
+TEST(Certify, IncrementalEngineMatchesTheFormula) { engine_matches_formula(0); }
+
+TEST(Certify, IncrementalEngineMatchesTheFormulaWithFreeUavs) { engine_matches_formula(0.3); }
 
 Mission corridor_mission(double range) {
   Mission m;
@@ -365,6 +398,15 @@ TEST(Certify, CorridorSweep) {
   for (size_t s = 0; s < swapped.uavs[0].waypoints.size(); ++s) swapped.uavs[1].phase.push_back(s == middle);
   swapped.uavs[0].phase.assign(swapped.uavs[0].waypoints.size(), 0);
   EXPECT_FALSE(certify_plan(sets, swapped, options).certificate);
+
+  // A free UAV (kFreePhase) counts for nothing, though its waypoint stays on the line: for one
+  // step UAV 1 is free, its half of the corridor floods behind the line and is never cleared.
+  Plan wandering = plan;
+  for (auto& u : wandering.uavs) u.phase.assign(u.waypoints.size(), 0);
+  wandering.uavs[1].phase[middle] = kFreePhase;
+  const CertificateReport free_one = certify_plan(sets, wandering, options);
+  EXPECT_FALSE(free_one.certificate);
+  EXPECT_GT(free_one.ideal_final_cells, 0u);
 
   Plan short_one = plan;
   short_one.uavs.pop_back();

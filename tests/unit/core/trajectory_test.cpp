@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -139,6 +140,68 @@ TEST(SmoothTrajectory, SmoothPlanFliesWithinTheProtocolAndSooner) {
   EXPECT_LE(r.summary.max_reference_deviation, gs::kProtocolTolerance);
   EXPECT_LE(r.summary.max_flown_speed, m.max_speed * (1 + gs::fly::kSpeedTolerance));
   EXPECT_LE(r.summary.max_flown_acceleration, m.max_acceleration * (1 + gs::fly::kAccelerationTolerance));
+}
+
+// Free flights (core/formats.h: kFreePhase) among the lines of a seeded plan: UAV 3 leaves after
+// step 5, is free in steps 6..f and flies to a point 14 m away, and holds there from step f + 1.
+// Timed stop-and-go and smooth, no step after the flight's first waits for it but step f + 1,
+// which starts only once it has arrived (inside a run with the filters' length to spare); gs-fly
+// flies both within the protocol, and the flight arrives before that step starts.
+TEST(SmoothTrajectory, FreeFlightsGoOnTheirOwnClockUntilTheirPoseIsNeeded) {
+  const auto terrain = gs::testing::flat_terrain(80, 80, 0.5);
+  const gs::MotionLimits lim = limits();
+  const gs::Mission m = mission_of(lim);
+  int rejoined_in_a_run = 0;
+  for (size_t last_free : {8u, 24u}) {  // a flight longer than its steps, and one shorter
+    gs::Plan plan = random_plan(11, 4, 30, terrain, m);
+    for (auto& v : plan.uavs) v.phase.assign(v.waypoints.size(), 0);
+    // The long flight: a step of two waves ends a run while UAV 3 is free, so the next run starts
+    // with it free and it rejoins that run at step 25 (its path there at rest where it lands).
+    if (last_free == 24) plan.uavs[0].phase[10] = 1;
+    gs::UavPlan& u = plan.uavs[3];
+    const Point3 from = u.waypoints[5];
+    const Point3 to{std::clamp(from.x + 14, 2.0, 38.0), std::clamp(from.y - 14, 2.0, 38.0), 6};
+    for (size_t k = 6; k < u.waypoints.size(); ++k) {
+      u.waypoints[k] = to;
+      if (k <= last_free) u.phase[k] = gs::kFreePhase;
+    }
+    u.pose.assign(u.waypoints.size(), -1);
+    const double flight = gs::plan_transfer(from, to, terrain, lim).duration();
+    for (bool smooth : {false, true}) {
+      gs::Plan timed = plan;
+      const gs::SmoothTrajectory trajectory = smooth ? gs::smooth_trajectory(plan, terrain, lim) : gs::SmoothTrajectory{};
+      gs::time_plan(timed, terrain, lim, trajectory);
+      auto step_start = [&](size_t k) {  // the latest arrival of the UAVs the step waits for
+        double t = 0;
+        for (size_t i = 0; i < timed.uavs.size(); ++i)
+          if (timed.uavs[i].phase[k] != gs::kFreePhase) t = std::max(t, timed.uavs[i].planned_arrival[k - 1]);
+        return t;
+      };
+      // Inside a run the flight leaves once the UAV has settled on its waypoint.
+      const bool inner = smooth && trajectory.run_of_step[6] >= 0 && trajectory.run_of_step[6] == trajectory.run_of_step[5];
+      const double departs = step_start(6) + (inner ? gs::settle_time(lim) : 0.0), arrives = departs + flight;
+      for (size_t k = 6; k <= last_free; ++k) EXPECT_NEAR(timed.uavs[3].planned_arrival[k], arrives, 1e-9);
+      EXPECT_GE(step_start(last_free + 1), arrives - 1e-9) << "smooth " << smooth << ", last free " << last_free;
+      if (last_free == 8) {
+        EXPECT_LT(step_start(7), arrives) << "step 7 waited for the free flight";
+      }
+      if (smooth && trajectory.run_of_step[last_free] >= 0 &&
+          trajectory.run_of_step[last_free] == trajectory.run_of_step[last_free + 1]) {
+        EXPECT_GE(step_start(last_free + 1), arrives + 1.0) << "a run cannot wait: the flight ends in time";
+        ++rejoined_in_a_run;
+      }
+      timed.trajectory.mode = gs::trajectory_name(smooth ? gs::TrajectoryMode::smooth : gs::TrajectoryMode::stop_and_go);
+      const gs::fly::FlightResult r = gs::fly::fly_plan(timed, terrain, m);
+      EXPECT_NEAR(r.summary.mission_time, timed.planned_mission_time, 1.0) << "smooth " << smooth;
+      EXPECT_LE(r.summary.max_reference_deviation, gs::kProtocolTolerance);
+      EXPECT_LE(r.arrival[3][last_free], r.step_start[last_free + 1] + 1e-9);
+      EXPECT_LT(r.step_start[7], r.arrival[3][last_free]) << "the flight went on while step 7 was flown";
+      EXPECT_LE(r.summary.max_flown_speed, m.max_speed * (1 + gs::fly::kSpeedTolerance));
+      EXPECT_LE(r.summary.max_flown_acceleration, m.max_acceleration * (1 + gs::fly::kAccelerationTolerance))
+          << "smooth " << smooth << ": a free flight left before the UAV was at rest, or rejoined a run moving";
+    }
+  }
+  EXPECT_GT(rejoined_in_a_run, 0) << "no free flight ended inside a run: that case went untested";
 }
 
 TEST(SmoothTrajectory, ModeNames) {

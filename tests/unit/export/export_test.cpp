@@ -64,9 +64,23 @@ TEST(Export, ScheduleKeepsTheProtocol) {
   const Bundled c(name);
   const Schedule& s = c.schedule;
   ASSERT_EQ(s.uavs.size(), c.plan.uavs.size());
+  size_t free_steps = 0;
   for (size_t i = 0; i < s.uavs.size(); ++i)
     for (size_t t = 0; t < s.uavs[i].steps.size(); ++t) {
       const ScheduledStep& st = s.uavs[i].steps[t];
+      // A free flight (kFreePhase): it departs as its first step starts, waits for nobody, and the
+      // step after its last starts once it has arrived.
+      if (st.wave == kFreePhase) {
+        ++free_steps;
+        const bool first = t == 0 || s.uavs[i].steps[t - 1].wave != kFreePhase;
+        EXPECT_EQ(st.depart, first ? s.step_start[t] : s.uavs[i].steps[t - 1].depart);
+        EXPECT_LE(st.depart, st.arrive);
+        EXPECT_TRUE(st.waits_for.empty());
+        if (t + 1 < s.step_start.size() && s.uavs[i].steps[t + 1].wave != kFreePhase) {
+          EXPECT_GE(s.step_start[t + 1], st.arrive);
+        }
+        continue;
+      }
       // After the step before has ended, after the earlier waves' arrivals, before its own arrival.
       EXPECT_GE(st.depart, s.step_start[t]);
       EXPECT_LE(st.depart, st.arrive);
@@ -95,6 +109,7 @@ TEST(Export, ScheduleKeepsTheProtocol) {
   EXPECT_EQ(waits, phases);
   if (c.name == std::string("town")) {
     EXPECT_TRUE(waits);
+    EXPECT_GT(free_steps, 0u) << "town's plan flies ahead free: the free flights went unchecked";
   }
   }
 }
