@@ -251,15 +251,9 @@ Plan assign_plan(const PoseSet& poses, const Terrain25D& terrain, const Mission&
       for (size_t i = 0; ordered && i < n; ++i)
         for (size_t j : waits_for[i]) ordered = ordered && raised[j] < raised[i];
       if (ordered) phase = raised;
-      // Phases renumbered without the free UAVs' (an empty wave is no wave).
-      std::vector<int> used;
       for (size_t i = 0; i < n; ++i)
-        if (!free[i]) used.push_back(phase[i]);
-      std::sort(used.begin(), used.end());
-      used.erase(std::unique(used.begin(), used.end()), used.end());
-      for (size_t i = 0; i < n; ++i)
-        phase[i] = free[i] ? kFreePhase
-                           : static_cast<int>(std::lower_bound(used.begin(), used.end(), phase[i]) - used.begin());
+        if (free[i]) phase[i] = kFreePhase;
+      phase = compact_phases(std::move(phase));
     }
     if (certifier) {
       const std::vector<Point2> from = horizontal_of(where), to = horizontal_of(target);

@@ -30,6 +30,15 @@ std::vector<char> free_of(const std::vector<int>& phases) {
   return free;
 }
 
+}  // namespace
+
+std::vector<int> compact_phases(std::vector<int> phases) {
+  const std::vector<char> free = free_of(phases);
+  return compact(std::move(phases), free);
+}
+
+namespace {
+
 double distance_to_leg(const Point2& p, const Point2& a, const Point2& b) {
   return distance_from_reference(p.x(), p.y(), a.x(), a.y(), b.x(), b.y());  // core/motion.h
 }

@@ -10,6 +10,10 @@
 
 namespace gs::assign {
 
+// Departure phases renumbered 0, 1, .. in the same order (an empty wave is no wave), kFreePhase
+// kept.
+std::vector<int> compact_phases(std::vector<int> phases);
+
 struct PhaseRepair {
   std::vector<int> phases;                          // the phases to fly (the input when none certifies)
   std::optional<certify::TransitionFailure> failure;  // of those phases; nullopt: certified

@@ -110,6 +110,11 @@ TEST(CertifiedPhases, AFreeGuardIsInPlaceBeforeTheStep) {
   EXPECT_THROW(certifier->relocate(0, {1.0, 1.0}), gs::Error) << "only a free UAV may be relocated";
 }
 
+TEST(CertifiedPhases, CompactPhasesKeepsTheOrderAndTheFreeUavs) {
+  EXPECT_EQ(compact_phases({3, kFreePhase, 1, 3, 7}), (std::vector<int>{1, kFreePhase, 0, 1, 2}));
+  EXPECT_EQ(compact_phases({kFreePhase, kFreePhase}), (std::vector<int>{kFreePhase, kFreePhase}));
+}
+
 // Waves that the certificate does not need are merged; those it needs stay.
 TEST(CertifiedPhases, MergedWavesKeepOnlyTheWavesTheCertificateNeeds) {
   Barrier b;
