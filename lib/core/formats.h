@@ -65,6 +65,9 @@ struct SweepLine {
 struct SweepStep {
   std::vector<SweepLine> lines;
   int event = -1;  // index of the split event this step belongs to (-1: initial/final)
+  // Other split events running in the same step (a parallel schedule, gs-sweep --schedule), ascending,
+  // all above `event`; empty in a sequential schedule.
+  std::vector<int> concurrent;
 };
 
 struct ChoiceSetStats {
@@ -96,6 +99,12 @@ struct SweepPlan {
   std::vector<ChoiceSetStats> profile_stats;  // empty unless method == "choice-set"
   std::vector<SweepStep> steps;               // L(1..T)
   std::vector<MotionJump> jumps;              // discontinuities the motion blended across
+  // How the events follow each other in `steps` (docs/sweep.md, "Parallel splits"): "sequential"
+  // or "parallel", with the most cost the parallel schedule was allowed at once (UAVs) and the
+  // most the steps' lines come to (UAVs, guards included; either schedule).
+  std::string schedule = "sequential";
+  double schedule_budget = 0;  // 0 in a sequential schedule
+  double peak_line_cost = 0;
 };
 
 // ---- gs-poses/1 (gs-cover) --------------------------------------------------------------------

@@ -128,7 +128,9 @@ Json sweep_body(const SweepPlan& s) {
       if (l.guard) line["guard"] = true;
       lines.push_back(std::move(line));
     }
-    steps.push_back({{"event", step.event}, {"lines", lines}});
+    Json entry = {{"event", step.event}, {"lines", lines}};
+    if (!step.concurrent.empty()) entry["concurrent"] = step.concurrent;
+    steps.push_back(std::move(entry));
   }
   Json jumps = Json::array();
   for (const auto& j : s.jumps)
@@ -140,6 +142,9 @@ Json sweep_body(const SweepPlan& s) {
           {"cost_adapted", s.cost_adapted},
           {"team_estimate_2d", s.team_estimate_2d},
           {"team_estimate_adapted", s.team_estimate_adapted},
+          {"schedule", s.schedule},
+          {"schedule_budget", s.schedule_budget},
+          {"peak_line_cost", s.peak_line_cost},
           {"events", events},
           {"profile_stats", stats},
           {"steps", steps},
@@ -155,6 +160,13 @@ SweepPlan read_sweep_body(const JsonView& root) {
   s.cost_adapted = root["cost_adapted"].non_negative();
   s.team_estimate_2d = static_cast<int>(root["team_estimate_2d"].integer_in(0, 1 << 30));
   s.team_estimate_adapted = static_cast<int>(root["team_estimate_adapted"].integer_in(0, 1 << 30));
+  // Written since splits can run in parallel; an older file is sequential.
+  if (const auto schedule = root.optional("schedule")) {
+    s.schedule = schedule->string();
+    if (s.schedule != "sequential" && s.schedule != "parallel") schedule->fail("must be sequential or parallel");
+    s.schedule_budget = root["schedule_budget"].non_negative();
+    s.peak_line_cost = root["peak_line_cost"].non_negative();
+  }
   s.events = read_array<SplitEvent>(root["events"], [](const JsonView& v) {
     v.only_keys({"edge", "left", "right", "split_point", "step_cost", "blocking_after", "adapted_step_cost"});
     SplitEvent e;
@@ -176,9 +188,19 @@ SweepPlan read_sweep_body(const JsonView& root) {
   });
   size_t events = s.events.size();
   s.steps = read_array<SweepStep>(root["steps"], [events](const JsonView& v) {
-    v.only_keys({"event", "lines"});
+    v.only_keys({"event", "concurrent", "lines"});
     SweepStep step;
     step.event = static_cast<int>(v["event"].integer_in(-1, static_cast<long long>(events) - 1));
+    if (const auto concurrent = v.optional("concurrent")) {
+      if (step.event < 0) concurrent->fail("a step without an event runs no other event");
+      int previous = step.event;
+      step.concurrent = read_array<int>(*concurrent, [&](const JsonView& c) {
+        const int e = static_cast<int>(c.integer_in(0, static_cast<long long>(events) - 1));
+        if (e <= previous) c.fail("must be above the step's event and ascending");
+        previous = e;
+        return e;
+      });
+    }
     step.lines = read_array<SweepLine>(v["lines"], [](const JsonView& l) {
       l.only_keys({"points", "cost", "guard"});
       const auto guard = l.optional("guard");
@@ -507,7 +529,8 @@ SimplePolygon read_simple_file(const std::string& path) {
 SweepPlan read_sweep_file(const std::string& path) {
   return read_file_of_kind(path, "sweep", [](const JsonView& r) {
     r.only_keys({GS_ENVELOPE_KEYS, "method", "root", "order", "cost_2d", "cost_adapted", "team_estimate_2d",
-                 "team_estimate_adapted", "events", "profile_stats", "steps", "jumps", "stats"});
+                 "team_estimate_adapted", "schedule", "schedule_budget", "peak_line_cost", "events", "profile_stats", "steps",
+                 "jumps", "stats"});
     return read_sweep_body(r);
   });
 }

@@ -166,39 +166,134 @@ double snap_to_corner(double t) {
 }
 }  // namespace
 
+namespace {
+
+// One split event's motion, which does not depend on the schedule: it starts from the line of its
+// gap (the line the event that made the gap left there) and its configurations are the same
+// whether the event runs alone or beside others.
+struct EventMotion {
+  int gap = 0;         // key of the gap's waiting line: the gap's first edge a
+  int parent = -1;     // event whose completion left that line (-1: the root's)
+  int edge = 0;        // e_o
+  double start_cost = 0;
+  double peak_extra = 0;  // max over its configurations of their cost, minus start_cost
+  std::vector<std::vector<Polyline>> configurations;  // emitted ones, in order
+  std::vector<std::pair<int, Polyline>> result;       // waiting lines it leaves (gap key, line)
+};
+
+// Lays the events' configurations out as steps. An event may start once the event that left its
+// gap's line has ended; sequentially it waits for every event before it instead. A step shows
+// the waiting lines of the gaps no event is working on, one configuration of every running event
+// (all advance together, one configuration per step), and the bridges that are open before or
+// after one of the running events (evaluate.h's rule, taken over the running events: a door that
+// opens while several events run opens after one of them alone, see docs/sweep.md).
+std::vector<SweepStep> schedule_motion(const std::vector<EventMotion>& motions, const std::vector<BridgeGuard>& bridges,
+                                       const Polyline& root_line, int root, const CostModel& costs,
+                                       const MotionSchedule& schedule) {
+  const Geodesic& geo = costs.geodesic();
+  auto cost_of = [&](const Polyline& l) { return costs.cost_of_length(polyline_length(l)); };
+  std::vector<SweepStep> steps;
+  SweepStep first;
+  first.event = -1;
+  first.lines.push_back({root_line, 0.0});
+  steps.push_back(std::move(first));
+  std::map<int, Polyline> waiting;
+  std::vector<char> reached(geo.size(), 0);
+  reached[root] = 1;
+  enum : char { kPending, kRunning, kDone };
+  const size_t n = motions.size();
+  std::vector<char> state(n, kPending);
+  std::vector<size_t> position(n, 0);
+  std::vector<int> running;  // ascending
+  auto open_guards = [&](const std::vector<int>& events) {
+    std::vector<SweepLine> open;
+    for (const auto& g : bridges) {
+      bool is_open = bridge_open(g, reached);
+      for (int e : events) is_open = is_open || bridge_open_during(g, reached, motions[e].edge);
+      if (is_open) open.push_back({{geo.vertex(g.side_a), geo.vertex(g.side_a + 1)}, g.cost, true});
+    }
+    return open;
+  };
+  // The most cost the steps can reach while `events` run: each at its own peak.
+  auto bound = [&](const std::vector<int>& events) {
+    double c = 0;
+    for (const auto& [gap, l] : waiting) {
+      bool taken = false;
+      for (int e : events) taken = taken || (motions[e].gap == gap && state[e] == kPending);
+      if (!taken) c += cost_of(l);
+    }
+    for (int e : events) c += motions[e].start_cost + motions[e].peak_extra;
+    for (const auto& g : open_guards(events)) c += g.cost;
+    return c;
+  };
+  auto complete = [&](int e) {
+    state[e] = kDone;
+    for (const auto& [gap, line] : motions[e].result) waiting[gap] = line;
+    reached[motions[e].edge] = 1;
+  };
+  for (;;) {
+    for (bool started = true; started;) {
+      started = false;
+      for (size_t e = 0; e < n && !(started && !schedule.parallel); ++e) {
+        const int parent = motions[e].parent;
+        if (state[e] != kPending || (parent >= 0 && state[parent] != kDone)) continue;
+        if (!running.empty()) {
+          if (!schedule.parallel) break;
+          std::vector<int> with = running;
+          with.push_back(static_cast<int>(e));
+          if (bound(with) > schedule.budget * (1 + 1e-12)) continue;
+        }
+        started = true;
+        waiting.erase(motions[e].gap);
+        if (motions[e].configurations.empty()) {
+          complete(static_cast<int>(e));
+        } else {
+          state[e] = kRunning;
+          running.insert(std::upper_bound(running.begin(), running.end(), static_cast<int>(e)), static_cast<int>(e));
+        }
+      }
+    }
+    if (running.empty()) break;
+    SweepStep s;
+    s.event = running.front();
+    s.concurrent.assign(running.begin() + 1, running.end());
+    for (const auto& [gap, l] : waiting) s.lines.push_back({l, cost_of(l)});
+    for (int e : running)
+      for (const auto& l : motions[e].configurations[position[e]]) s.lines.push_back({l, cost_of(l)});
+    const auto guards = open_guards(running);
+    s.lines.insert(s.lines.end(), guards.begin(), guards.end());
+    steps.push_back(std::move(s));
+    std::vector<int> still;
+    for (int e : running)
+      if (++position[e] == motions[e].configurations.size())
+        complete(e);
+      else
+        still.push_back(e);
+    running = std::move(still);
+  }
+  if (std::count(state.begin(), state.end(), kDone) != static_cast<long>(n))
+    throw Error("sweep motion: an event waits for an event that never ends (internal)");
+  SweepStep last;
+  for (const auto& [gap, l] : waiting) last.lines.push_back({l, cost_of(l)});
+  steps.push_back(std::move(last));
+  return steps;
+}
+
+}  // namespace
+
 std::vector<SweepStep> sweep_motion(const CostModel& costs, const std::vector<BridgeGuard>& bridges, int root,
-                                    const std::vector<SplitEvent>& events, double delta,
+                                    const std::vector<SplitEvent>& events, double delta, const MotionSchedule& schedule,
                                     const ProgressSink& progress, std::vector<MotionJump>* jumps) {
   std::vector<MotionJump> unrecorded;
   std::vector<MotionJump>& jumped = jumps ? *jumps : unrecorded;
   const Geodesic& geo = costs.geodesic();
-  std::vector<SweepStep> steps;
-  // Waiting lines, one per gap that has a line, keyed by the gap's first edge.
+  auto cost_of = [&](const Polyline& l) { return costs.cost_of_length(polyline_length(l)); };
+  // Waiting lines, one per gap that has a line, keyed by the gap's first edge, and the event that
+  // left each one.
   std::map<int, Polyline> waiting;
-  // Reached edges before the current event, and the guards open during it.
-  std::vector<char> reached(geo.size(), 0);
-  reached[root] = 1;
-  std::vector<SweepLine> guards;
-  auto open_guards = [&](int edge) {
-    guards.clear();
-    for (const auto& g : bridges)
-      if (bridge_open_during(g, reached, edge))
-        guards.push_back({{geo.vertex(g.side_a), geo.vertex(g.side_a + 1)}, g.cost, true});
-  };
-  auto emit = [&](int event, const std::vector<Polyline>& moving) {
-    SweepStep s;
-    s.event = event;
-    for (const auto& [gap, l] : waiting) s.lines.push_back({l, costs.cost_of_length(polyline_length(l))});
-    for (const auto& l : moving) s.lines.push_back({l, costs.cost_of_length(polyline_length(l))});
-    if (event >= 0) s.lines.insert(s.lines.end(), guards.begin(), guards.end());
-    steps.push_back(std::move(s));
-  };
-  // A phase in which nothing moves (p already on the old line, halves already shortest) adds no
-  // step.
-  auto emit_all = [&](int event, const std::vector<std::vector<Polyline>>& configurations) {
-    if (configurations.size() == 2 && configurations[0] == configurations[1]) return;
-    for (size_t k = 1; k < configurations.size(); ++k) emit(event, configurations[k]);
-  };
+  std::map<int, int> left_by;
+  std::vector<EventMotion> motions(events.size());
+  Polyline root_line;
   auto path = [&](int from, const Site& s, const char* what) {
     Polyline l = geo.path_to(from, s);
     if (l.empty())
@@ -209,9 +304,17 @@ std::vector<SweepStep> sweep_motion(const CostModel& costs, const std::vector<Br
     report_progress(progress, ei, events.size());
     const SplitEvent& e = events[ei];
     const int a = e.left, b = e.right, o = e.edge;
+    EventMotion& m = motions[ei];
+    m.gap = a;
+    m.edge = o;
+    // A phase in which nothing moves (p already on the old line, halves already shortest) adds no
+    // configuration.
+    auto keep = [&m](const std::vector<std::vector<Polyline>>& configurations) {
+      if (configurations.size() == 2 && configurations[0] == configurations[1]) return;
+      m.configurations.insert(m.configurations.end(), configurations.begin() + 1, configurations.end());
+    };
     const std::string where = "split " + std::to_string(ei) + " (edge " + std::to_string(o) + ")";
     const MotionJump place{static_cast<int>(ei), o, 0.0, 0};
-    open_guards(o);
     // A split point within rounding of a corner of e_o is that corner: as a point of the edge it
     // would only be checked against the edge's half-plane, and next to a bridged corner the other
     // face's wedge lies inside that half-plane (Freiburg, split 112: 3 µm from the corner, the
@@ -222,15 +325,14 @@ std::vector<SweepStep> sweep_motion(const CostModel& costs, const std::vector<Br
     if (ei == 0) {
       // L(1): the root's zero-length line, where the geodesic to the split point leaves e_root.
       start = {path(root, ps, "the first split point").front()};
+      root_line = start;
       waiting.clear();
-      SweepStep first;
-      first.event = -1;
-      first.lines.push_back({start, 0.0});
-      steps.push_back(std::move(first));
     } else {
       start = waiting.at(a);
+      m.parent = left_by.at(a);
       waiting.erase(a);
     }
+    m.start_cost = cost_of(start);
     // Push: q runs along a track from a point q0 of the old line to p. Any geodesic from a point
     // of a geodesic line meets that line only at its start (geodesics are unique), so the track
     // stays on the contaminated side. q0 is the nearest inner point of the line that sees p (a
@@ -272,7 +374,7 @@ std::vector<SweepStep> sweep_motion(const CostModel& costs, const std::vector<Br
       if (t >= 1 || track_len == 0) return {through(ps)};
       return {through(geo.locate(along(track, t * track_len)))};
     };
-    emit_all(static_cast<int>(ei), discretise(pushing, delta, place, jumped));
+    keep(discretise(pushing, delta, place, jumped));
     // Relax: the two halves slide their ends along e_o from p to where shortest(e_a, e_o) and
     // shortest(e_o, e_b) touch it. A half whose gap is empty (e_a next to e_o) shrinks into the
     // shared corner and is then dropped: a zero-length line guards nothing.
@@ -283,18 +385,25 @@ std::vector<SweepStep> sweep_motion(const CostModel& costs, const std::vector<Br
       return {path(a, geo.edge_site(o, sa), "the split edge"), reversed(path(b, geo.edge_site(o, sb), "the split edge"))};
     };
     auto relax = discretise(relaxing, delta, place, jumped);
-    emit_all(static_cast<int>(ei), relax);
+    keep(relax);
     const bool left_gap = geo.wrap(a + 1) != o, right_gap = geo.wrap(o + 1) != b;
     const Polyline &la = relax.back()[0], &lb = relax.back()[1];
     for (const auto* l : {&la, &lb})
       if ((l == &la ? !left_gap : !right_gap) && polyline_length(*l) > 1e-9 * (1 + polyline_length(start)))
         throw Error("sweep motion: " + where + ": a line of an empty gap does not vanish" + kSimplifyHint);
-    if (left_gap) waiting[a] = la;
-    if (right_gap) waiting[o] = lb;
-    reached[o] = 1;
+    if (left_gap) m.result.emplace_back(a, la);
+    if (right_gap) m.result.emplace_back(o, lb);
+    for (const auto& [gap, line] : m.result) {
+      waiting[gap] = line;
+      left_by[gap] = static_cast<int>(ei);
+    }
+    for (const auto& configuration : m.configurations) {
+      double c = 0;
+      for (const auto& l : configuration) c += cost_of(l);
+      m.peak_extra = std::max(m.peak_extra, c - m.start_cost);
+    }
   }
-  emit(-1, {});
-  return steps;
+  return schedule_motion(motions, bridges, root_line, root, costs, schedule);
 }
 
 }  // namespace gs::sweep

@@ -1,5 +1,6 @@
 #include "sweep/sweep.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
@@ -34,6 +35,10 @@ SweepPlan plan_sweep(const BridgedPolygon& polygon, const SweepOptions& options)
   check_polygon(polygon);
   if (!(options.sensor_range > 0)) throw Error("sensor range must be positive");
   if (!(options.delta > 0)) throw Error("line step delta must be positive");
+  if (options.schedule != "sequential" && options.schedule != "parallel")
+    throw Error("unknown schedule '" + options.schedule + "' (sequential or parallel)");
+  if (!(options.parallel_budget >= 0) || !std::isfinite(options.parallel_budget))
+    throw Error("parallel budget must be a finite number of UAVs, 0 or more");
   if (options.method != "choice-set" && options.method != "exact" && options.method != "given")
     throw Error("unknown sweep method '" + options.method + "' (choice-set, exact or given)");
   const Point2 origin = frame_origin(polygon.vertices);
@@ -74,9 +79,21 @@ SweepPlan plan_sweep(const BridgedPolygon& polygon, const SweepOptions& options)
   plan.cost_adapted = ev.cost_adapted;
   plan.team_estimate_2d = team_size(ev.cost_2d);
   plan.team_estimate_adapted = team_size(ev.cost_adapted);
+  plan.schedule = options.schedule;
+  MotionSchedule schedule;
+  if (options.schedule == "parallel") {
+    schedule.parallel = true;
+    schedule.budget = options.parallel_budget > 0 ? options.parallel_budget : ev.cost_adapted;
+    plan.schedule_budget = schedule.budget;
+  }
   if (options.motion) {
-    plan.steps = sweep_motion(costs, bridges, plan.root, ev.events, options.delta,
+    plan.steps = sweep_motion(costs, bridges, plan.root, ev.events, options.delta, schedule,
                               progress_part(options.progress, search_share, 1), &plan.jumps);
+    for (const auto& step : plan.steps) {
+      double c = 0;
+      for (const auto& line : step.lines) c += line.cost;
+      plan.peak_line_cost = std::max(plan.peak_line_cost, c);
+    }
     for (auto& step : plan.steps)
       for (auto& line : step.lines)
         for (auto& p : line.points) p = Point2(p.x() + origin.x(), p.y() + origin.y());

@@ -17,6 +17,12 @@ struct SweepOptions {
   int given_root = -1;
   std::vector<int> given_order;
   bool motion = true;                 // compute SweepPlan::steps
+  // "sequential" (one split event at a time, the paper's) or "parallel" (motion.h, MotionSchedule):
+  // events whose gaps' lines are there run side by side while the steps' cost stays within
+  // parallel_budget UAVs (0: the sequential sweep's adapted cost, so that the sweep's own estimate
+  // of the team does not grow).
+  std::string schedule = "sequential";
+  double parallel_budget = 0;
   // Told how far the order's search has got (core/progress.h); no effect on the plan.
   ProgressSink progress;
 };

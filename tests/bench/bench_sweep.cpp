@@ -84,6 +84,14 @@ int main(int argc, char** argv) {
     double with_motion = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("%s: %d edges, cost %.3f, %.3f s without motion, %.3f s with motion, T = %zu steps, peak RSS %.1f MB\n",
                 name, r.edges, r.cost, r.seconds, with_motion, plan.steps.size(), peak_rss_mb());
+    // The same with the split events in parallel (default budget): the schedule itself is a
+    // list scheduler over the events' precomputed configurations.
+    o.schedule = "parallel";
+    t0 = std::chrono::steady_clock::now();
+    gs::SweepPlan parallel = gs::sweep::plan_sweep(map->polygon, o);
+    double with_parallel = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("%s parallel: %.3f s with motion, T = %zu steps, lines' peak %.2f UAVs (sequential %.2f)\n", name,
+                with_parallel, parallel.steps.size(), parallel.peak_line_cost, plan.peak_line_cost);
     std::fflush(stdout);
   }
   return 0;

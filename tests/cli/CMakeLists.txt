@@ -37,6 +37,16 @@ foreach(map corridor corridor-grooves town)
   set_tests_properties(pipeline_${map} PROPERTIES LABELS pipeline TIMEOUT 900 FIXTURES_SETUP pipeline_${map})
 endforeach()
 
+# Town with its split events in parallel (docs/sweep.md, "Parallel splits"): certified, verified, and
+# shorter than the sequential plan of the pipeline test. The budget is one point of the team/time
+# trade-off in docs/RESULTS.md. Labelled like the variants: the sanitizer run leaves it out (it
+# runs the same code as the pipeline tests on other steps).
+add_test(NAME pipeline_town_parallel
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/parallel_test.sh ${PROJECT_SOURCE_DIR} ${GS_BIN}
+                 ${CMAKE_BINARY_DIR}/pipeline town 8)
+set_tests_properties(pipeline_town_parallel PROPERTIES LABELS "pipeline;variants" TIMEOUT 900
+                     FIXTURES_REQUIRED pipeline_town)
+
 # The same plans flown at other speeds and accelerations: each flight verified, and the protocol's
 # tolerance kept (a certified plan holds whatever the timing; docs/certificate.md).
 foreach(map corridor corridor-grooves town)

@@ -29,6 +29,8 @@ int main(int argc, char** argv) {
   struct {
     std::string input, output, order_file;
     std::string method = "choice-set";
+    std::string schedule = "sequential";
+    double parallel_budget = 0;
     size_t exact_max_edges = 20;
     size_t max_vertices = gs::kDefaultMaxSweepVertices;
     gs::MissionOptions mission;
@@ -48,6 +50,16 @@ int main(int argc, char** argv) {
             ->capture_default_str();
         app.add_option("--order", opt.order_file, "With --method given: JSON {\"root\": r, \"order\": [...]}")
             ->check(CLI::ExistingFile);
+        app.add_option("--schedule", opt.schedule,
+                       "sequential (one split event at a time) or parallel (events in separate gaps side by "
+                       "side, docs/sweep.md)")
+            ->check(CLI::IsMember({"sequential", "parallel"}))
+            ->capture_default_str();
+        app.add_option("--parallel-budget", opt.parallel_budget,
+                       "With --schedule parallel: most UAV cost the steps may have at once; 0: the sequential "
+                       "sweep's adapted cost")
+            ->check(CLI::Range(0.0, 1e9))
+            ->capture_default_str();
         app.add_option("--exact-max-edges", opt.exact_max_edges, "Largest polygon the exact method accepts")
             ->capture_default_str();
         gs::add_max_vertices_option(app, opt.max_vertices, "bridged polygons");
@@ -69,6 +81,8 @@ int main(int argc, char** argv) {
         options.sensor_range = mission.sensor_range;
         options.delta = mission.delta();
         options.exact_max_edges = opt.exact_max_edges;
+        options.schedule = opt.schedule;
+        options.parallel_budget = opt.parallel_budget;
         std::vector<std::string> files = {opt.input};
         if (!opt.order_file.empty()) {
           read_given_order(opt.order_file, options);
@@ -82,6 +96,8 @@ int main(int argc, char** argv) {
         gs::Json params = gs::mission_to_json(mission, keys);
         params["method"] = opt.method;
         params["delta"] = options.delta;
+        params["schedule"] = opt.schedule;
+        if (opt.schedule == "parallel") params["parallel_budget"] = opt.parallel_budget;
         gs::Json doc = gs::make_document("sweep", ctx.tool(), params, inputs);
         gs::append_body(doc, gs::sweep_body(plan));
         gs::write_file_atomically(opt.output, gs::dump_json(doc));
@@ -90,6 +106,7 @@ int main(int argc, char** argv) {
                   gs::shortest(std::round(j.size * 100) / 100) + " m (a discontinuity of the geodesics); carried across it in " +
                   std::to_string(j.steps) + " blended steps");
         ctx.log("cost " + gs::shortest(plan.cost_2d) + " (2D), " + gs::shortest(plan.cost_adapted) +
-                " with bridges; " + std::to_string(plan.steps.size()) + " steps");
+                " with bridges; " + std::to_string(plan.steps.size()) + " steps (" + plan.schedule +
+                ", lines at most " + gs::shortest(std::round(plan.peak_line_cost * 1000) / 1000) + ")");
       });
 }

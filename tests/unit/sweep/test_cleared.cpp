@@ -152,15 +152,39 @@ std::vector<double> check_cleared(const BridgedPolygon& p, const SweepPlan& plan
       if (cross * area2 > 0) along[e].push_back(i);
     }
   }
+  // The step from which each split's edge counts as reached: its first step. A split that moves
+  // nothing has no step; it happens as soon as the split that made its gap has ended (in a
+  // sequential schedule possibly later: counting it early only seeds less, a lenient bound).
+  const size_t k_events = plan.events.size();
+  std::vector<size_t> first(k_events, plan.steps.size()), last(k_events, 0), reached_from(k_events, 0);
+  for (size_t t = 0; t < plan.steps.size(); ++t) {
+    std::vector<int> here = plan.steps[t].concurrent;
+    if (plan.steps[t].event >= 0) here.push_back(plan.steps[t].event);
+    for (int e : here) {
+      first[e] = std::min(first[e], t);
+      last[e] = std::max(last[e], t);
+    }
+  }
+  std::vector<int> event_of_edge(edges, -1);
+  for (size_t k = 0; k < k_events; ++k) {
+    event_of_edge[plan.events[k].edge] = static_cast<int>(k);
+    const int parent = std::max(event_of_edge[plan.events[k].left], event_of_edge[plan.events[k].right]);
+    if (first[k] < plan.steps.size())
+      reached_from[k] = first[k];
+    else if (parent < 0)
+      reached_from[k] = 1;
+    else
+      reached_from[k] = first[parent] < plan.steps.size() ? last[parent] + 1 : reached_from[parent];
+  }
   std::vector<char> contaminated(n, 0), near_prev(n, 0);
   std::vector<double> cleared;
   for (size_t t = 0; t < plan.steps.size(); ++t) {
     const SweepStep& step = plan.steps[t];
-    // Reached edges: the root, every split before this step's, and this step's own edge.
+    // Reached edges: the root and every split from its first step on.
     std::vector<char> reached(edges, 0);
     reached[plan.root] = 1;
-    const size_t upto = step.event >= 0 ? step.event + 1 : (t == 0 ? 0 : plan.events.size());
-    for (size_t k = 0; k < upto; ++k) reached[plan.events[k].edge] = 1;
+    for (size_t k = 0; k < k_events; ++k)
+      if (t >= reached_from[k]) reached[plan.events[k].edge] = 1;
     std::vector<char> blocked(n, 0);
     for (const auto& l : step.lines) raster.mark(l.points, blocked);
     std::vector<char> near = raster.grow(blocked), open(n, 0);
@@ -212,6 +236,34 @@ TEST(Cleared, FamiliesOnlyGrowAndEndComplete) {
   std::printf("cleared region: %d plans + bridged square monotone\n", plans);
 }
 
+// Splits run side by side (gs-sweep --schedule parallel): the lines still only ever grow the
+// cleared region, with the default budget and with none.
+TEST(Cleared, ParallelSchedulesOnlyGrowAndEndComplete) {
+  int plans = 0;
+  for (double budget : {0.0, 1e9})
+    for (const char* f : {"random", "orthogonal", "comb", "spiral", "star"}) {
+      for (int seed = 1; seed <= 4; ++seed) {
+        BridgedPolygon p = testing::polygon_family(f, 6 + 2 * seed, 4242 + seed);
+        SweepOptions o;
+        o.sensor_range = 1.0;
+        o.delta = 0.5;
+        o.schedule = "parallel";
+        o.parallel_budget = budget;
+        check_cleared(p, plan_sweep(p, o), 0.05,
+                      std::string(f) + " seed " + std::to_string(seed) + " budget " + std::to_string(budget));
+        ++plans;
+      }
+    }
+  BridgedPolygon square = testing::square_with_bridged_hole(10, 4);
+  SweepOptions o;
+  o.sensor_range = 1.0;
+  o.delta = 0.5;
+  o.schedule = "parallel";
+  o.parallel_budget = 1e9;
+  check_cleared(square, plan_sweep(square, o), 0.05, "bridged square, parallel");
+  std::printf("cleared region, parallel: %d plans + bridged square monotone\n", plans);
+}
+
 class MapCleared : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(MapCleared, OnlyGrowsAndEndsComplete) {
@@ -224,6 +276,22 @@ TEST_P(MapCleared, OnlyGrowsAndEndsComplete) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Maps, MapCleared, ::testing::Values("corridor", "corridor-grooves", "town", "freiburg"));
+
+// With the default budget and with none.
+TEST(MapClearedParallel, TownOnlyGrowsAndEndsComplete) {
+  const test::MapPlan* m = test::map_plan("town");
+  ASSERT_TRUE(m);
+  for (double budget : {0.0, 1e9}) {
+    SweepOptions o;
+    o.sensor_range = m->map.sensor_range;
+    o.delta = m->map.delta;
+    o.schedule = "parallel";
+    o.parallel_budget = budget;
+    const SweepPlan plan = plan_sweep(m->map.polygon, o);
+    check_cleared(m->map.polygon, plan, m->map.delta / 8, "town, parallel, budget " + std::to_string(budget));
+    EXPECT_LT(plan.steps.size(), m->plan.steps.size());
+  }
+}
 
 }  // namespace
 }  // namespace gs::sweep

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <random>
 
+#include "core/error.h"
 #include "sweep/hausdorff.h"
 #include "sweep/motion.h"
 #include "sweep/sweep.h"
@@ -193,6 +194,104 @@ TEST(Motion, BridgedSquareWithinDelta) {
   check_plan(p, plan_sweep(p, o), o.delta, "bridged square", 0.05, false);
 }
 
+// The events each step of a plan runs.
+std::vector<int> running(const SweepStep& s) {
+  std::vector<int> out;
+  if (s.event >= 0) out.push_back(s.event);
+  out.insert(out.end(), s.concurrent.begin(), s.concurrent.end());
+  return out;
+}
+
+// A parallel schedule against the sequential one of the same order: every split takes as many
+// steps as it did alone, starts only once the split that made its gap has ended (the later of
+// the splits that reached its two neighbours), runs beside others only within the budget, and
+// the whole takes no more steps. Returns the parallel plan's steps.
+size_t check_parallel(const BridgedPolygon& p, const SweepPlan& sequential, const SweepOptions& sequential_options,
+                      double budget, const std::string& what, double inside_spacing = 0.05, bool changed_only = false) {
+  SweepOptions o = sequential_options;
+  o.schedule = "parallel";
+  o.parallel_budget = budget;
+  SweepPlan parallel = plan_sweep(p, o);
+  check_plan(p, parallel, o.delta, what + ", parallel", inside_spacing, changed_only);
+  EXPECT_EQ(parallel.order, sequential.order) << what;
+  EXPECT_EQ(parallel.schedule, "parallel");
+  EXPECT_DOUBLE_EQ(parallel.schedule_budget, budget > 0 ? budget : sequential.cost_adapted) << what;
+  const size_t k = sequential.events.size();
+  std::vector<int> alone(k, 0), beside(k, 0), first(k, -1), last(k, -1);
+  for (const auto& s : sequential.steps) {
+    EXPECT_TRUE(s.concurrent.empty()) << what;
+    if (s.event >= 0) ++alone[s.event];
+  }
+  for (size_t t = 0; t < parallel.steps.size(); ++t) {
+    const auto& s = parallel.steps[t];
+    const auto here = running(s);
+    EXPECT_TRUE(std::is_sorted(here.begin(), here.end())) << what << " step " << t;
+    for (int e : here) {
+      ++beside[e];
+      if (first[e] < 0) first[e] = static_cast<int>(t);
+      last[e] = static_cast<int>(t);
+    }
+    if (here.size() > 1) {
+      double c = 0;
+      for (const auto& l : s.lines) c += l.cost;
+      // Each running event was counted at its peak when it started; a door that another
+      // event's end opens later may add its guard on top.
+      double guards = 0;
+      for (const auto& l : s.lines) guards += l.guard ? l.cost : 0;
+      EXPECT_LE(c, parallel.schedule_budget + guards + 1e-9) << what << " step " << t;
+    }
+  }
+  EXPECT_EQ(beside, alone) << what;
+  std::vector<int> event_of_edge(p.size(), -1);
+  for (size_t e = 0; e < k; ++e) {
+    event_of_edge[sequential.events[e].edge] = static_cast<int>(e);
+    const int parent = std::max(event_of_edge[sequential.events[e].left], event_of_edge[sequential.events[e].right]);
+    if (parent >= 0 && first[e] >= 0 && last[parent] >= 0) {
+      EXPECT_GT(first[e], last[parent]) << what << ": split " << e << " starts before split " << parent
+                                        << " made its gap";
+    }
+  }
+  EXPECT_LE(parallel.steps.size(), sequential.steps.size()) << what;
+  return parallel.steps.size();
+}
+
+TEST(Motion, ParallelSplitsRunAsAloneOnceTheirGapIsMade) {
+  size_t sequential_steps = 0, default_steps = 0, unbounded_steps = 0;
+  for (const char* f : {"random", "orthogonal", "comb", "spiral", "star"}) {
+    for (int seed = 1; seed <= 6; ++seed) {
+      BridgedPolygon p = testing::polygon_family(f, 6 + 2 * seed, 4242 + seed);
+      SweepOptions o;
+      o.sensor_range = 1.0;
+      o.delta = 0.5;
+      const std::string what = std::string(f) + " seed " + std::to_string(seed);
+      const SweepPlan sequential = plan_sweep(p, o);
+      sequential_steps += sequential.steps.size();
+      default_steps += check_parallel(p, sequential, o, 0, what);
+      unbounded_steps += check_parallel(p, sequential, o, 1e9, what + " unbounded");
+    }
+  }
+  BridgedPolygon square = testing::square_with_bridged_hole(10, 4);
+  SweepOptions o;
+  o.sensor_range = 1.0;
+  o.delta = 0.5;
+  check_parallel(square, plan_sweep(square, o), o, 1e9, "bridged square");
+  // Independent splits exist in these families: running them side by side must shorten the sweep.
+  EXPECT_LT(unbounded_steps, sequential_steps);
+  EXPECT_LE(unbounded_steps, default_steps);
+  std::printf("parallel motion: %zu steps sequential, %zu within the sequential cost, %zu unbounded\n",
+              sequential_steps, default_steps, unbounded_steps);
+}
+
+TEST(Motion, ParallelScheduleIsRefusedWhenUnknown) {
+  BridgedPolygon p = testing::polygon_family("random", 8, 1);
+  SweepOptions o;
+  o.schedule = "sideways";
+  EXPECT_THROW(plan_sweep(p, o), Error);
+  o.schedule = "parallel";
+  o.parallel_budget = -1;
+  EXPECT_THROW(plan_sweep(p, o), Error);
+}
+
 class MapMotion : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(MapMotion, WithinDeltaInsideAndEnding) {
@@ -201,6 +300,16 @@ TEST_P(MapMotion, WithinDeltaInsideAndEnding) {
   Checked c = check_plan(m->map.polygon, m->plan, m->map.delta, GetParam(), 0.25, true);
   std::printf("%s: %zu edges, T = %zu steps, %zu splits, largest step %.3f δ, plan_sweep %.2f s\n", GetParam(),
               m->map.polygon.size(), m->plan.steps.size(), m->plan.events.size(), c.worst, m->seconds);
+}
+
+TEST_P(MapMotion, ParallelWithinDeltaInsideAndEnding) {
+  const test::MapPlan* m = test::map_plan(GetParam());
+  if (!m) GTEST_SKIP() << "no Freiburg data beside the checkout";
+  SweepOptions o;
+  o.sensor_range = m->map.sensor_range;
+  o.delta = m->map.delta;
+  const size_t steps = check_parallel(m->map.polygon, m->plan, o, 0, GetParam(), 0.25, true);
+  std::printf("%s parallel: T = %zu steps (sequential %zu)\n", GetParam(), steps, m->plan.steps.size());
 }
 
 INSTANTIATE_TEST_SUITE_P(Maps, MapMotion, ::testing::Values("corridor", "corridor-grooves", "town", "freiburg"),
