@@ -43,6 +43,51 @@ double distance_to_leg(const Point2& p, const Point2& a, const Point2& b) {
   return distance_from_reference(p.x(), p.y(), a.x(), a.y(), b.x(), b.y());  // core/motion.h
 }
 
+// The splits guided by one cell of the failure: the movers that see it from where they are leave
+// last, once the others have arrived; those that will see it from where they go arrive first; or
+// the whole wave one UAV at a time, ordered by distance to it (nearest first, or last).
+template <typename Compact>
+void add_splits(const certify::Certifier& certifier, const std::vector<int>& base, int wave,
+                const std::vector<size_t>& movers, Cell cell, const Point2& position, const std::vector<Point2>& from,
+                const std::vector<Point2>& to, Compact&& compact, std::vector<std::vector<int>>& out) {
+  const size_t n = base.size();
+  std::vector<int> keep = base, bring = base;
+  bool any_keep = false, any_bring = false;
+  for (size_t i : movers) {
+    if (certifier.sees_now(i, cell)) {
+      keep[i] = wave + 1;
+      any_keep = true;
+    }
+    if (certifier.sees_after(i, cell)) {
+      bring[i] = wave - 1;
+      any_bring = true;
+    }
+  }
+  if (any_keep) out.push_back(compact(keep));
+  if (any_bring) out.push_back(compact(bring));
+  if (any_keep && any_bring) {
+    std::vector<int> both = keep;
+    for (size_t i : movers)
+      if (bring[i] != base[i]) both[i] = wave - 1;
+    out.push_back(compact(both));
+  }
+  std::vector<size_t> order = movers;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    const double da = distance_to_leg(position, from[a], to[a]), db = distance_to_leg(position, from[b], to[b]);
+    return da != db ? da < db : a < b;
+  });
+  for (bool nearest_first : {true, false}) {
+    std::vector<int> seq(n);
+    for (size_t i = 0; i < n; ++i) seq[i] = base[i] * static_cast<int>(movers.size() + 1);
+    for (size_t k = 0; k < order.size(); ++k) {
+      const size_t rank = nearest_first ? k : order.size() - 1 - k;
+      seq[order[k]] = wave * static_cast<int>(movers.size() + 1) + static_cast<int>(rank) -
+                      static_cast<int>(movers.size() / 2);
+    }
+    out.push_back(compact(seq));
+  }
+}
+
 // The splits of the wave that `f` names, as phase vectors (phases scaled by 2 first, so that a new
 // wave fits between two old ones; compact() renumbers).
 std::vector<std::vector<int>> splits(const certify::Certifier& certifier, const std::vector<int>& phases,
@@ -59,51 +104,27 @@ std::vector<std::vector<int>> splits(const certify::Certifier& certifier, const 
     if (!free[i] && phases[i] == f.wave && from[i] != to[i]) movers.push_back(i);
   std::vector<std::vector<int>> out;
   if (movers.size() < 2) return out;
-  for (int u : f.uavs) {
+  auto alone = [&](size_t u) {
     std::vector<int> after = base, before = base;
-    after[static_cast<size_t>(u)] = wave + 1;   // alone, once the rest of its wave has arrived
-    before[static_cast<size_t>(u)] = wave - 1;  // alone, before the rest of its wave leaves
+    after[u] = wave + 1;   // alone, once the rest of its wave has arrived
+    before[u] = wave - 1;  // alone, before the rest of its wave leaves
     out.push_back(compact(after));
     out.push_back(compact(before));
-  }
-  // Those that see the leaked cell from where they are leave last, once the others have arrived;
-  // those that will see it from where they go arrive first.
-  std::vector<int> keep = base, bring = base;
-  bool any_keep = false, any_bring = false;
-  for (size_t i : movers) {
-    if (certifier.sees_now(i, f.cell)) {
-      keep[i] = wave + 1;
-      any_keep = true;
-    }
-    if (certifier.sees_after(i, f.cell)) {
-      bring[i] = wave - 1;
-      any_bring = true;
-    }
-  }
-  if (any_keep) out.push_back(compact(keep));
-  if (any_bring) out.push_back(compact(bring));
-  if (any_keep && any_bring) {
-    std::vector<int> both = keep;
-    for (size_t i : movers)
-      if (bring[i] != base[i]) both[i] = wave - 1;
-    out.push_back(compact(both));
-  }
-  // One at a time, ordered by distance to the leak.
-  std::vector<size_t> order = movers;
-  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
-    const double da = distance_to_leg(f.position, from[a], to[a]), db = distance_to_leg(f.position, from[b], to[b]);
+  };
+  for (int u : f.uavs) alone(static_cast<size_t>(u));
+  add_splits(certifier, base, wave, movers, f.cell, f.position, from, to, compact, out);
+  // The same guided by the door, where the contamination got in: after a large flood the first
+  // leaked cell (the lowest row-major index) can lie anywhere in what was lost, far from every
+  // UAV, while the door is where another order of departures can keep the way shut. The two
+  // movers nearest the door go alone too.
+  if (!(f.door == f.cell)) add_splits(certifier, base, wave, movers, f.door, f.door_position, from, to, compact, out);
+  std::vector<size_t> by_door = movers;
+  std::sort(by_door.begin(), by_door.end(), [&](size_t a, size_t b) {
+    const double da = distance_to_leg(f.door_position, from[a], to[a]), db = distance_to_leg(f.door_position, from[b], to[b]);
     return da != db ? da < db : a < b;
   });
-  for (bool nearest_first : {true, false}) {
-    std::vector<int> seq(n);
-    for (size_t i = 0; i < n; ++i) seq[i] = base[i] * static_cast<int>(movers.size() + 1);
-    for (size_t k = 0; k < order.size(); ++k) {
-      const size_t rank = nearest_first ? k : order.size() - 1 - k;
-      seq[order[k]] = wave * static_cast<int>(movers.size() + 1) + static_cast<int>(rank) -
-                      static_cast<int>(movers.size() / 2);
-    }
-    out.push_back(compact(seq));
-  }
+  for (size_t k = 0; k < std::min<size_t>(2, by_door.size()); ++k)
+    if (std::find(f.uavs.begin(), f.uavs.end(), static_cast<int>(by_door[k])) == f.uavs.end()) alone(by_door[k]);
   return out;
 }
 

@@ -7,7 +7,9 @@
 #   - a plan gs-certify certifies keeps the guarantee: its flight verifies by replay, and so do its
 #     flights at half and at double the speed (other timings of the same protocol);
 #   - a plan whose flight does not verify was not certified: never a silently unsafe plan;
-#   - every JSON output, the certificate's failures included, is valid against its schema.
+#   - every JSON output, the certificate's failures included, is valid against its schema;
+#   - a seed written SEED+ must be certified (its plan was when the list was last measured,
+#     docs/certificate.md: a change that loses one has made the planner's proof weaker there).
 # Prints one line per map (team, mission time, certificate, verdicts); docs/RESULTS.md counts them.
 set -euo pipefail
 src=$1 bin=$2 work=$3 kind=$4 res=$5
@@ -15,6 +17,8 @@ shift 5
 cd "$src"
 failed=0
 for seed in "$@"; do
+  must_certify=no
+  if [[ $seed == *+ ]]; then must_certify=yes; seed=${seed%+}; fi
   name="$kind $seed at $res m"
   map=$work/maps/$kind-$seed
   out=$work/out/$kind-$seed
@@ -36,6 +40,10 @@ for seed in "$@"; do
   fi
   certified=yes
   "$bin/gs-certify" --quiet "$out/plan.json" --map "$map/map.json" -o "$out/certificate.json" || certified=no
+  if [ $must_certify = yes ] && [ $certified = no ]; then
+    echo "$name: not certified, but it must be (listed as $seed+ in tests/cli/CMakeLists.txt)" >&2
+    failed=1
+  fi
   verdicts=""
   for speed in 1 0.5 2; do
     if [ $speed = 1 ]; then log=$out/flight.csv; else
