@@ -92,7 +92,7 @@ void add_splits(const certify::Certifier& certifier, const std::vector<int>& bas
 // wave fits between two old ones; compact() renumbers).
 std::vector<std::vector<int>> splits(const certify::Certifier& certifier, const std::vector<int>& phases,
                                      const certify::TransitionFailure& f, const std::vector<Point2>& from,
-                                     const std::vector<Point2>& to) {
+                                     const std::vector<Point2>& to, bool by_door) {
   const size_t n = phases.size();
   const std::vector<char> free = free_of(phases);
   auto compact = [&](std::vector<int> p) { return gs::assign::compact(std::move(p), free); };
@@ -113,18 +113,19 @@ std::vector<std::vector<int>> splits(const certify::Certifier& certifier, const 
   };
   for (int u : f.uavs) alone(static_cast<size_t>(u));
   add_splits(certifier, base, wave, movers, f.cell, f.position, from, to, compact, out);
+  if (!by_door) return out;
   // The same guided by the door, where the contamination got in: after a large flood the first
   // leaked cell (the lowest row-major index) can lie anywhere in what was lost, far from every
   // UAV, while the door is where another order of departures can keep the way shut. The two
   // movers nearest the door go alone too.
   if (!(f.door == f.cell)) add_splits(certifier, base, wave, movers, f.door, f.door_position, from, to, compact, out);
-  std::vector<size_t> by_door = movers;
-  std::sort(by_door.begin(), by_door.end(), [&](size_t a, size_t b) {
+  std::vector<size_t> near_door = movers;
+  std::sort(near_door.begin(), near_door.end(), [&](size_t a, size_t b) {
     const double da = distance_to_leg(f.door_position, from[a], to[a]), db = distance_to_leg(f.door_position, from[b], to[b]);
     return da != db ? da < db : a < b;
   });
-  for (size_t k = 0; k < std::min<size_t>(2, by_door.size()); ++k)
-    if (std::find(f.uavs.begin(), f.uavs.end(), static_cast<int>(by_door[k])) == f.uavs.end()) alone(by_door[k]);
+  for (size_t k = 0; k < std::min<size_t>(2, near_door.size()); ++k)
+    if (std::find(f.uavs.begin(), f.uavs.end(), static_cast<int>(near_door[k])) == f.uavs.end()) alone(near_door[k]);
   return out;
 }
 
@@ -135,27 +136,32 @@ PhaseRepair certified_phases(certify::Certifier& certifier, const std::vector<Po
   PhaseRepair r;
   r.phases = phases;
   r.failure = certifier.check(to, phases, step);
-  std::vector<int> current = phases;
-  std::optional<certify::TransitionFailure> failure = r.failure;
-  for (int round = 0; round < rounds && failure; ++round) {
-    std::optional<std::vector<int>> best;
-    std::optional<certify::TransitionFailure> best_failure;
-    for (const std::vector<int>& candidate : splits(certifier, current, *failure, from, to)) {
-      std::optional<certify::TransitionFailure> g = certifier.check(to, candidate, step);
-      if (!g) {
-        r.phases = candidate;
-        r.failure.reset();
-        r.repaired = true;
-        return r;
+  // Two searches: the splits guided by the leaked cell, then, if they find nothing, all of them
+  // with those guided by the door from the start again (the search is greedy: on its own the
+  // larger set could lead it away from an order the first one finds).
+  for (bool by_door : {false, true}) {
+    std::vector<int> current = phases;
+    std::optional<certify::TransitionFailure> failure = r.failure;
+    for (int round = 0; round < rounds && failure; ++round) {
+      std::optional<std::vector<int>> best;
+      std::optional<certify::TransitionFailure> best_failure;
+      for (const std::vector<int>& candidate : splits(certifier, current, *failure, from, to, by_door)) {
+        std::optional<certify::TransitionFailure> g = certifier.check(to, candidate, step);
+        if (!g) {
+          r.phases = candidate;
+          r.failure.reset();
+          r.repaired = true;
+          return r;
+        }
+        if (!best_failure || g->cells < best_failure->cells) {
+          best = candidate;
+          best_failure = g;
+        }
       }
-      if (!best_failure || g->cells < best_failure->cells) {
-        best = candidate;
-        best_failure = g;
-      }
+      if (!best || best_failure->cells >= failure->cells) break;
+      current = *best;
+      failure = best_failure;
     }
-    if (!best || best_failure->cells >= failure->cells) break;
-    current = *best;
-    failure = best_failure;
   }
   return r;
 }

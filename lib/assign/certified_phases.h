@@ -24,10 +24,11 @@ struct PhaseRepair {
 // fails, splits the leaking wave: each UAV the failure names alone after the rest of its wave or
 // before it; the UAVs that see the leaked cell from where they are leaving last, those that will
 // see it from where they go arriving first; or the whole wave one UAV at a time (nearest to the
-// leak first, or last); then the same guided by the failure's door instead of the leaked cell
-// (after a large flood the lowest-index cell lost can be anywhere), and the two movers nearest the
-// door alone. The split that certifies wins; otherwise the one with the fewest leaked cells is
-// split further, at most `rounds` times.
+// leak first, or last). The split that certifies wins; otherwise the one with the fewest leaked
+// cells is split further, at most `rounds` times. Where that finds nothing, the search starts
+// again with the same splits guided by the failure's door added (after a large flood the
+// lowest-index cell lost can be anywhere) and the two movers nearest the door alone: a
+// transition the first search certifies is repaired exactly as by it.
 PhaseRepair certified_phases(certify::Certifier& certifier, const std::vector<Point2>& from,
                              const std::vector<Point2>& to, std::vector<int> phases, int step, int rounds = 6);
 
