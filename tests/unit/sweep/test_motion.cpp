@@ -10,6 +10,8 @@
 #include <random>
 
 #include "core/error.h"
+#include "core/formats_io.h"
+#include "core/json_io.h"
 #include "sweep/hausdorff.h"
 #include "sweep/motion.h"
 #include "sweep/sweep.h"
@@ -213,6 +215,8 @@ size_t check_parallel(const BridgedPolygon& p, const SweepPlan& sequential, cons
   o.parallel_budget = budget;
   SweepPlan parallel = plan_sweep(p, o);
   check_plan(p, parallel, o.delta, what + ", parallel", inside_spacing, changed_only);
+  // Same input, same schedule: the list scheduler has no hidden state.
+  EXPECT_EQ(dump_json(sweep_body(plan_sweep(p, o))), dump_json(sweep_body(parallel))) << what;
   EXPECT_EQ(parallel.order, sequential.order) << what;
   EXPECT_EQ(parallel.schedule, "parallel");
   EXPECT_DOUBLE_EQ(parallel.schedule_budget, budget > 0 ? budget : sequential.cost_adapted) << what;
