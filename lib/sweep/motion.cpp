@@ -168,6 +168,8 @@ double snap_to_corner(double t) {
 
 namespace {
 
+double line_cost(const CostModel& costs, const Polyline& l) { return costs.cost_of_length(polyline_length(l)); }
+
 // One split event's motion, which does not depend on the schedule: it starts from the line of its
 // gap (the line the event that made the gap left there) and its configurations are the same
 // whether the event runs alone or beside others.
@@ -191,7 +193,6 @@ std::vector<SweepStep> schedule_motion(const std::vector<EventMotion>& motions, 
                                        const Polyline& root_line, int root, const CostModel& costs,
                                        const MotionSchedule& schedule) {
   const Geodesic& geo = costs.geodesic();
-  auto cost_of = [&](const Polyline& l) { return costs.cost_of_length(polyline_length(l)); };
   std::vector<SweepStep> steps;
   SweepStep first;
   first.event = -1;
@@ -220,7 +221,7 @@ std::vector<SweepStep> schedule_motion(const std::vector<EventMotion>& motions, 
     for (const auto& [gap, l] : waiting) {
       bool taken = false;
       for (int e : events) taken = taken || (motions[e].gap == gap && state[e] == kPending);
-      if (!taken) c += cost_of(l);
+      if (!taken) c += line_cost(costs, l);
     }
     for (int e : events) c += motions[e].start_cost + motions[e].peak_extra;
     for (const auto& g : open_guards(events)) c += g.cost;
@@ -257,9 +258,9 @@ std::vector<SweepStep> schedule_motion(const std::vector<EventMotion>& motions, 
     SweepStep s;
     s.event = running.front();
     s.concurrent.assign(running.begin() + 1, running.end());
-    for (const auto& [gap, l] : waiting) s.lines.push_back({l, cost_of(l)});
+    for (const auto& [gap, l] : waiting) s.lines.push_back({l, line_cost(costs, l)});
     for (int e : running)
-      for (const auto& l : motions[e].configurations[position[e]]) s.lines.push_back({l, cost_of(l)});
+      for (const auto& l : motions[e].configurations[position[e]]) s.lines.push_back({l, line_cost(costs, l)});
     const auto guards = open_guards(running);
     s.lines.insert(s.lines.end(), guards.begin(), guards.end());
     steps.push_back(std::move(s));
@@ -274,7 +275,7 @@ std::vector<SweepStep> schedule_motion(const std::vector<EventMotion>& motions, 
   if (std::count(state.begin(), state.end(), kDone) != static_cast<long>(n))
     throw Error("sweep motion: an event waits for an event that never ends (internal)");
   SweepStep last;
-  for (const auto& [gap, l] : waiting) last.lines.push_back({l, cost_of(l)});
+  for (const auto& [gap, l] : waiting) last.lines.push_back({l, line_cost(costs, l)});
   steps.push_back(std::move(last));
   return steps;
 }
@@ -287,7 +288,6 @@ std::vector<SweepStep> sweep_motion(const CostModel& costs, const std::vector<Br
   std::vector<MotionJump> unrecorded;
   std::vector<MotionJump>& jumped = jumps ? *jumps : unrecorded;
   const Geodesic& geo = costs.geodesic();
-  auto cost_of = [&](const Polyline& l) { return costs.cost_of_length(polyline_length(l)); };
   // Waiting lines, one per gap that has a line, keyed by the gap's first edge, and the event that
   // left each one.
   std::map<int, Polyline> waiting;
@@ -332,7 +332,7 @@ std::vector<SweepStep> sweep_motion(const CostModel& costs, const std::vector<Br
       m.parent = left_by.at(a);
       waiting.erase(a);
     }
-    m.start_cost = cost_of(start);
+    m.start_cost = line_cost(costs, start);
     // Push: q runs along a track from a point q0 of the old line to p. Any geodesic from a point
     // of a geodesic line meets that line only at its start (geodesics are unique), so the track
     // stays on the contaminated side. q0 is the nearest inner point of the line that sees p (a
@@ -399,7 +399,7 @@ std::vector<SweepStep> sweep_motion(const CostModel& costs, const std::vector<Br
     }
     for (const auto& configuration : m.configurations) {
       double c = 0;
-      for (const auto& l : configuration) c += cost_of(l);
+      for (const auto& l : configuration) c += line_cost(costs, l);
       m.peak_extra = std::max(m.peak_extra, c - m.start_cost);
     }
   }

@@ -215,24 +215,27 @@ std::vector<double> check_cleared(const BridgedPolygon& p, const SweepPlan& plan
   return cleared;
 }
 
-TEST(Cleared, FamiliesOnlyGrowAndEndComplete) {
+// The seeded family plans (five families, seeds 1..4) and the bridged square, planned with
+// `base`'s schedule and budget; returns the number of family plans checked.
+int check_families_cleared(const SweepOptions& base, const std::string& label) {
   int plans = 0;
+  SweepOptions o = base;
+  o.sensor_range = 1.0;
+  o.delta = 0.5;
   for (const char* f : {"random", "orthogonal", "comb", "spiral", "star"}) {
     for (int seed = 1; seed <= 4; ++seed) {
       BridgedPolygon p = testing::polygon_family(f, 6 + 2 * seed, 4242 + seed);
-      SweepOptions o;
-      o.sensor_range = 1.0;
-      o.delta = 0.5;
-      SweepPlan plan = plan_sweep(p, o);
-      check_cleared(p, plan, 0.05, std::string(f) + " seed " + std::to_string(seed));
+      check_cleared(p, plan_sweep(p, o), 0.05, std::string(f) + " seed " + std::to_string(seed) + label);
       ++plans;
     }
   }
   BridgedPolygon square = testing::square_with_bridged_hole(10, 4);
-  SweepOptions o;
-  o.sensor_range = 1.0;
-  o.delta = 0.5;
-  check_cleared(square, plan_sweep(square, o), 0.05, "bridged square");
+  check_cleared(square, plan_sweep(square, o), 0.05, "bridged square" + label);
+  return plans;
+}
+
+TEST(Cleared, FamiliesOnlyGrowAndEndComplete) {
+  const int plans = check_families_cleared(SweepOptions{}, "");
   std::printf("cleared region: %d plans + bridged square monotone\n", plans);
 }
 
@@ -240,28 +243,13 @@ TEST(Cleared, FamiliesOnlyGrowAndEndComplete) {
 // cleared region, with the default budget and with none.
 TEST(Cleared, ParallelSchedulesOnlyGrowAndEndComplete) {
   int plans = 0;
-  for (double budget : {0.0, 1e9})
-    for (const char* f : {"random", "orthogonal", "comb", "spiral", "star"}) {
-      for (int seed = 1; seed <= 4; ++seed) {
-        BridgedPolygon p = testing::polygon_family(f, 6 + 2 * seed, 4242 + seed);
-        SweepOptions o;
-        o.sensor_range = 1.0;
-        o.delta = 0.5;
-        o.schedule = "parallel";
-        o.parallel_budget = budget;
-        check_cleared(p, plan_sweep(p, o), 0.05,
-                      std::string(f) + " seed " + std::to_string(seed) + " budget " + std::to_string(budget));
-        ++plans;
-      }
-    }
-  BridgedPolygon square = testing::square_with_bridged_hole(10, 4);
-  SweepOptions o;
-  o.sensor_range = 1.0;
-  o.delta = 0.5;
-  o.schedule = "parallel";
-  o.parallel_budget = 1e9;
-  check_cleared(square, plan_sweep(square, o), 0.05, "bridged square, parallel");
-  std::printf("cleared region, parallel: %d plans + bridged square monotone\n", plans);
+  for (double budget : {0.0, 1e9}) {
+    SweepOptions o;
+    o.schedule = "parallel";
+    o.parallel_budget = budget;
+    plans += check_families_cleared(o, ", parallel, budget " + std::to_string(budget));
+  }
+  std::printf("cleared region, parallel: %d plans + bridged square (twice) monotone\n", plans);
 }
 
 class MapCleared : public ::testing::TestWithParam<const char*> {};

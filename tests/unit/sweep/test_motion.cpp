@@ -167,23 +167,29 @@ TEST(Hausdorff, ZeroLengthLinesMayAppearAndVanish) {
   EXPECT_GT(configuration_distance(before, after, 1e-9).lower, 5);
 }
 
-TEST(Motion, FamiliesWithinDeltaInsideAndEnding) {
-  int plans = 0, steps = 0, short_steps = 0;
-  double worst = 0;
+// The seeded family polygons (five families, n = 8..18) with the options their plans use.
+template <typename Check>
+void for_each_family(Check&& check) {
   for (const char* f : {"random", "orthogonal", "comb", "spiral", "star"}) {
     for (int seed = 1; seed <= 6; ++seed) {
-      BridgedPolygon p = testing::polygon_family(f, 6 + 2 * seed, 4242 + seed);
       SweepOptions o;
       o.sensor_range = 1.0;
       o.delta = 0.5;
-      SweepPlan plan = plan_sweep(p, o);
-      Checked c = check_plan(p, plan, o.delta, std::string(f) + " seed " + std::to_string(seed), 0.05, false);
-      ++plans;
-      steps += c.steps;
-      short_steps += c.short_steps;
-      worst = std::max(worst, c.worst);
+      check(testing::polygon_family(f, 6 + 2 * seed, 4242 + seed), o, std::string(f) + " seed " + std::to_string(seed));
     }
   }
+}
+
+TEST(Motion, FamiliesWithinDeltaInsideAndEnding) {
+  int plans = 0, steps = 0, short_steps = 0;
+  double worst = 0;
+  for_each_family([&](const BridgedPolygon& p, const SweepOptions& o, const std::string& what) {
+    Checked c = check_plan(p, plan_sweep(p, o), o.delta, what, 0.05, false);
+    ++plans;
+    steps += c.steps;
+    short_steps += c.short_steps;
+    worst = std::max(worst, c.worst);
+  });
   std::printf("motion: %d plans, %d steps (%d shorter than δ/10), largest step %.3f δ\n", plans, steps,
               short_steps, worst);
 }
@@ -261,19 +267,12 @@ size_t check_parallel(const BridgedPolygon& p, const SweepPlan& sequential, cons
 
 TEST(Motion, ParallelSplitsRunAsAloneOnceTheirGapIsMade) {
   size_t sequential_steps = 0, default_steps = 0, unbounded_steps = 0;
-  for (const char* f : {"random", "orthogonal", "comb", "spiral", "star"}) {
-    for (int seed = 1; seed <= 6; ++seed) {
-      BridgedPolygon p = testing::polygon_family(f, 6 + 2 * seed, 4242 + seed);
-      SweepOptions o;
-      o.sensor_range = 1.0;
-      o.delta = 0.5;
-      const std::string what = std::string(f) + " seed " + std::to_string(seed);
-      const SweepPlan sequential = plan_sweep(p, o);
-      sequential_steps += sequential.steps.size();
-      default_steps += check_parallel(p, sequential, o, 0, what);
-      unbounded_steps += check_parallel(p, sequential, o, 1e9, what + " unbounded");
-    }
-  }
+  for_each_family([&](const BridgedPolygon& p, const SweepOptions& o, const std::string& what) {
+    const SweepPlan sequential = plan_sweep(p, o);
+    sequential_steps += sequential.steps.size();
+    default_steps += check_parallel(p, sequential, o, 0, what);
+    unbounded_steps += check_parallel(p, sequential, o, 1e9, what + " unbounded");
+  });
   BridgedPolygon square = testing::square_with_bridged_hole(10, 4);
   SweepOptions o;
   o.sensor_range = 1.0;
