@@ -158,6 +158,11 @@ Legs legs_of(const Transfer& t, const Terrain25D& terrain, const MotionLimits& l
 
 constexpr double kMinimumWindow = 1.0;  // s
 
+// How many times the crossing speeds and the step durations are recomputed from each other.
+constexpr int kDurationRounds = 200;
+// The share of the tolerance a turn's corner cut may take (the rest: the speed changes around it).
+constexpr double kCornerMargin = 0.9;
+
 struct Problem {
   Problem(const Plan& p, const MotionLimits& l) : plan(p), limits(l) {}
   const Plan& plan;
@@ -165,6 +170,24 @@ struct Problem {
   size_t n = 0, steps = 0;
   double window = 1, rise = 0, half = 0;  // half: (window + rise) / 2, the filters' delay
   double stop_offset = 0;                 // how early a UAV stops (and late it starts) at a boundary
+  // How far the averages cut a corner crossed at 1 m/s, per unit of |d' − d| (d, d' the two unit
+  // directions): the cut is this × speed × 2 sin(angle / 2) from the waypoint at the reach time.
+  double corner_cut = 0;
+  // A UAV's filtered displacement `x` seconds after a raw start from rest at max_speed, for x =
+  // 0, dx, 2 dx, ... up to 2 half: how early a stop at a turn may be (turn_offset).
+  std::vector<double> start_table;
+  double start_dx = 0;
+
+  // The latest a UAV may arrive at (and the earliest leave) a waypoint it stops at, where its
+  // legs turn by `chord` = |d' − d|: the averages read the approach and the departure for half
+  // - offset seconds on each side, and the cut this leaves, start_displacement × chord, must
+  // stay within kCornerMargin of the tolerance (a straight stop: stop_offset).
+  double turn_offset(double chord) const {
+    const double allowed = kCornerMargin * kSmoothReferenceTolerance / std::max(chord, 1e-12);
+    size_t j = 0;
+    while (j + 1 < start_table.size() && start_table[j + 1] <= allowed) ++j;
+    return std::max(0.0, half - static_cast<double>(j) * start_dx);
+  }
   std::vector<std::vector<Legs>> legs;    // [step][uav]
   std::vector<std::vector<Transfer>> transfers;  // [step][uav], as stop-and-go flight flies them
   std::vector<std::vector<Point3>> from;  // [step][uav]
@@ -191,8 +214,9 @@ double start_displacement(double x, double speed, double window, double rise) {
 // waypoint (a factor on it), or a stop there.
 struct Crossing {
   double factor = 1;
-  bool stop = false;  // it stops at the waypoint, just in time (stop_offset)
+  bool stop = false;  // it stops at the waypoint, just in time (stop_offset, or `offset`)
   bool hold = false;  // it stops and rests a whole averaging window (a turn back needs that)
+  double offset = -1;  // a stop's own offset where a turn chose it (Problem::turn_offset), else -1
 };
 
 // A UAV that leaves the run for a free flight after its first step and is back before its last: the
@@ -228,13 +252,19 @@ Built build_run(const Problem& pb, size_t first, size_t last, const std::vector<
   const double settle = 2 * D;  // a rest this long keeps the averages from blending two legs
   auto flows = [&](size_t k, size_t i) { return k >= first && k < last && pb.can_flow(k, i) && !crossing[k][i].stop; };
   auto moves = [&](size_t k, size_t i) { return pb.legs[k][i].moves(); };
-  auto offset = [&](size_t k, size_t i) { return flows(k, i) || crossing[k][i].hold ? D : c; };
+  auto offset = [&](size_t k, size_t i) {
+    const Crossing& x = crossing[k][i];
+    return flows(k, i) || x.hold ? D : x.offset >= 0 ? x.offset : c;
+  };
   auto in_time = [&](size_t k, size_t i) { return k > first ? offset(k - 1, i) : 0.0; };
   auto out_time = [&](size_t k, size_t i) { return k < last ? offset(k, i) : 0.0; };
   auto dwells = [&](size_t k, size_t i) { return settle * static_cast<double>(pb.legs[k][i].displacement.size() - 1); };
   // Step durations at full speed with stops everywhere first; the crossing speeds from them (at
-  // most the slower of the two steps' mean speeds, and leaving half a leg for the stretch
-  // between); then each step long enough for its slowest UAV with those crossings.
+  // most the faster of the two steps' mean speeds, so that a UAV that sets either step's length
+  // flies through at that step's pace, and each stretch at most half of either leg); then each
+  // step long enough for its slowest UAV with those crossings. A UAV whose leg is short for its
+  // step crosses faster than its mean and flies the middle of its leg slower (the acceleration
+  // check below bounds the difference).
   std::vector<double> duration(steps, 0.0);
   for (size_t k = first; k <= last; ++k)
     for (size_t i = 0; i < n; ++i)
@@ -242,13 +272,28 @@ Built build_run(const Problem& pb, size_t first, size_t last, const std::vector<
         duration[k - first] = std::max(duration[k - first], pb.legs[k][i].length / v + in_time(k, i) +
                                                                 out_time(k, i) + dwells(k, i));
   std::vector<std::vector<double>> speed(steps, std::vector<double>(n, 0.0));  // through the step's end
-  for (size_t k = first; k < last; ++k)
-    for (size_t i = 0; i < n; ++i) {
-      if (!flows(k, i)) continue;
-      const double la = pb.legs[k][i].length, lb = pb.legs[k + 1][i].length;
-      const double da = duration[k - first], db = duration[k + 1 - first];
-      speed[k - first][i] = crossing[k][i].factor * std::min({la / std::max(da, settle), lb / std::max(db, settle), v});
-    }
+  auto direction = [&](size_t k, size_t i) {
+    const Eigen::Vector3d& d = pb.legs[k][i].displacement.front();
+    return Eigen::Vector3d(d / d.norm());
+  };
+  // A turn crossed at u is cut by corner_cut × u × |d' − d| at the reach time: the fastest u that
+  // keeps that within the tolerance (less a margin for the speed changes around it) is where the
+  // crossing starts; the checks below slow it further where they must.
+  auto corner_speed = [&](size_t k, size_t i) {
+    const double chord = (direction(k + 1, i) - direction(k, i)).head<2>().norm();
+    const double cut = pb.corner_cut * chord;
+    return cut > 0 ? kCornerMargin * kSmoothReferenceTolerance / cut : v;
+  };
+  auto crossing_speeds = [&] {
+    for (size_t k = first; k < last; ++k)
+      for (size_t i = 0; i < n; ++i) {
+        if (!flows(k, i)) continue;
+        const double la = pb.legs[k][i].length, lb = pb.legs[k + 1][i].length;
+        const double da = duration[k - first], db = duration[k + 1 - first];
+        speed[k - first][i] =
+            crossing[k][i].factor * std::min({la / settle, lb / settle, std::max(la / da, lb / db), corner_speed(k, i), v});
+      }
+  };
   auto in_distance = [&](size_t k, size_t i) { return k > first && flows(k - 1, i) ? speed[k - 1 - first][i] * D : 0.0; };
   auto out_distance = [&](size_t k, size_t i) { return k < last && flows(k, i) ? speed[k - first][i] * D : 0.0; };
   // Through a turn the velocity changes direction: the raw velocity before the waypoint's
@@ -256,30 +301,46 @@ Built build_run(const Problem& pb, size_t first, size_t last, const std::vector<
   // a × window. The step's own speed is held to the largest V with |V d − u d'| ≤ a × window (u
   // the crossing speed, d and d' the two directions): slightly below max_speed at a right angle
   // crossed slowly, half of it for a turn back at half speed.
-  auto direction = [&](size_t k, size_t i) {
-    const Eigen::Vector3d& d = pb.legs[k][i].displacement.front();
-    return Eigen::Vector3d(d / d.norm());
-  };
   const double reach = a * pb.window * (1 - 1e-9);
   auto turn_cap = [&](double u, const Eigen::Vector3d& d, const Eigen::Vector3d& d2) {
     const double cosine = std::clamp(d.dot(d2), -1.0, 1.0);
     return std::max(0.0, u * cosine + std::sqrt(std::max(0.0, reach * reach - u * u * (1 - cosine * cosine))));
   };
+  // A stop shorter than a window at a turn: the velocities before and after it are less than a
+  // window apart, V d and V' d' differ by at most a × window when both are within a × window / |d − d'|.
+  auto stop_cap = [&](size_t k, size_t i) {
+    const Crossing& x = crossing[k][i];
+    if (!x.stop || x.hold || !pb.can_flow(k, i)) return v;
+    return reach / std::max((direction(k + 1, i) - direction(k, i)).norm(), 1e-12);
+  };
   auto cruise = [&](size_t k, size_t i) {
     double cap = v;
     if (k > first && flows(k - 1, i)) cap = std::min(cap, turn_cap(speed[k - 1 - first][i], direction(k, i), direction(k - 1, i)));
     if (k < last && flows(k, i)) cap = std::min(cap, turn_cap(speed[k - first][i], direction(k, i), direction(k + 1, i)));
+    if (k > first) cap = std::min(cap, stop_cap(k - 1, i));
+    if (k < last) cap = std::min(cap, stop_cap(k, i));
     return cap;
   };
-  for (size_t k = first; k <= last; ++k) {
-    double need = 0;
-    for (size_t i = 0; i < n; ++i)
-      if (moves(k, i)) {
-        const double middle = pb.legs[k][i].length - in_distance(k, i) - out_distance(k, i);
-        const double cap = std::max(cruise(k, i), 0.05 * v);
-        need = std::max(need, in_time(k, i) + out_time(k, i) + dwells(k, i) + (middle > 0 ? middle / cap : 0.0));
-      }
-    duration[k - first] = need;
+  // The crossing speeds depend on the durations and the durations on the crossing speeds: from the
+  // padded durations above (a stop at every waypoint) towards their fixed point, where a straight
+  // line of equal legs is flown at one speed and its steps take length / max_speed. Durations only
+  // shrink from round to round (a shorter step raises its mean speed, so its crossings, so it
+  // shortens the steps around), and each round's durations fit its crossing speeds.
+  for (int round = 0; round < kDurationRounds; ++round) {
+    crossing_speeds();
+    bool changed = false;
+    for (size_t k = first; k <= last; ++k) {
+      double need = 0;
+      for (size_t i = 0; i < n; ++i)
+        if (moves(k, i)) {
+          const double middle = pb.legs[k][i].length - in_distance(k, i) - out_distance(k, i);
+          const double cap = std::max(cruise(k, i), 0.05 * v);
+          need = std::max(need, in_time(k, i) + out_time(k, i) + dwells(k, i) + (middle > 0 ? middle / cap : 0.0));
+        }
+      changed = changed || std::abs(need - duration[k - first]) > 1e-12;
+      duration[k - first] = need;
+    }
+    if (!changed) break;
   }
   std::vector<double> T(steps);  // raw boundary times: T[j] ends step first + j
   for (size_t j = 0; j < steps; ++j) T[j] = (j ? T[j - 1] : 0.0) + duration[j];
@@ -433,6 +494,19 @@ SmoothTrajectory smooth_trajectory(const Plan& plan, const Terrain25D& terrain, 
       (start_displacement(mid, limits.max_speed, pb.window, pb.rise) < target ? lo : hi) = mid;
     }
     pb.stop_offset = std::max(0.0, pb.half - lo);
+    // A right angle crossed at 1 m/s, read at the reach time (the filters' delay after the corner).
+    RawPath corner;
+    const double arm = 4 * pb.half + 1;
+    corner.time = {0, arm, 2 * arm};
+    corner.position = {Eigen::Vector3d(-arm, 0, 0), Eigen::Vector3d::Zero(), Eigen::Vector3d(0, arm, 0)};
+    pb.corner_cut = FilteredPath(corner, pb.window, pb.rise).at(arm + pb.half).position.head<2>().norm() / std::sqrt(2.0);
+    constexpr int kTableSteps = 1000;
+    pb.start_dx = 2 * pb.half / kTableSteps;
+    RawPath start;
+    start.time = {0, 100};
+    start.position = {Eigen::Vector3d::Zero(), Eigen::Vector3d(limits.max_speed * 100, 0, 0)};
+    const FilteredPath from_rest(start, pb.window, pb.rise);
+    for (int j = 0; j <= kTableSteps; ++j) pb.start_table.push_back(from_rest.at(j * pb.start_dx).position.x());
   }
   SmoothTrajectory out;
   out.run_of_step.assign(pb.steps, -1);
@@ -464,6 +538,24 @@ SmoothTrajectory smooth_trajectory(const Plan& plan, const Terrain25D& terrain, 
   for (size_t k = 0; k + 1 < pb.steps; ++k)
     through[k] = single[k] && single[k + 1] && (anyone_moves(k) || (k > 0 && through[k - 1]));
   std::vector<std::vector<Crossing>> crossing(pb.steps, std::vector<Crossing>(pb.n));
+  // At a turn, a stop just long enough for the corner can cost less than crossing it slowly: the
+  // slow crossing loses half × (1 − u / max_speed) on each side (u: the corner's speed), the stop
+  // its offset (where the stop's cap on the speed costs nothing, |d' − d| × max_speed within a
+  // × window). The cheaper one is where the crossing starts.
+  for (size_t k = 0; k + 1 < pb.steps; ++k)
+    for (size_t i = 0; i < pb.n; ++i) {
+      if (!pb.can_flow(k, i) || !pb.legs[k][i].moves() || !pb.legs[k + 1][i].moves()) continue;
+      const Eigen::Vector3d& da = pb.legs[k][i].displacement.front();
+      const Eigen::Vector3d& db = pb.legs[k + 1][i].displacement.front();
+      const double chord = (db / db.norm() - da / da.norm()).norm();
+      if (chord * limits.max_speed > limits.max_acceleration * pb.window) continue;
+      const double corner = std::min(limits.max_speed, kCornerMargin * kSmoothReferenceTolerance / std::max(pb.corner_cut * chord, 1e-12));
+      const double offset = pb.turn_offset(chord);
+      if (offset < pb.half * (1 - corner / limits.max_speed)) {
+        crossing[k][i].stop = true;
+        crossing[k][i].offset = offset;
+      }
+    }
   constexpr double kSlowdown = 0.6, kSlowest = 0.05;
   std::map<std::pair<size_t, size_t>, SmoothRun> done;
   // Free flights end before the step that needs them starts; inside a run that cannot wait, with
@@ -542,7 +634,10 @@ SmoothTrajectory smooth_trajectory(const Plan& plan, const Terrain25D& terrain, 
     for (size_t k = range.first; k <= range.second; ++k) result.run_of_step[k] = static_cast<int>(result.runs.size());
     for (size_t k = range.first; k < range.second; ++k) {
       bool slowed = false;
-      for (size_t i = 0; i < pb.n; ++i) slowed = slowed || crossing[k][i].factor < 1 || crossing[k][i].stop;
+      for (size_t i = 0; i < pb.n; ++i) {
+        const Crossing& x = crossing[k][i];  // a stop a turn chose is not a slowdown the checks asked for
+        slowed = slowed || x.factor < 1 || (x.stop && x.offset < 0) || x.hold;
+      }
       result.slowed += slowed;
     }
     result.flown_through += range.second - range.first;

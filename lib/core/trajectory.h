@@ -20,7 +20,10 @@
 // 5 ms or 2 mm around each boundary, and at every reach time), with the acceleration bound. Where
 // a UAV fails them, its speed through that waypoint is lowered, then it stops there (just in
 // time, then for a whole window), and should even that fail every UAV stops there (the run is
-// split). A turn holds the step's speed to what the acceleration bound allows through it. A climb
+// split). A turn holds the step's speed to what the acceleration bound allows through it, and is
+// crossed at the fastest speed whose corner cut keeps within the tolerance, or, where that costs
+// more, with a stop just long enough for the corner (the cut of the averages over what is left of
+// the approach and the departure within the tolerance). A climb
 // or descent is never blended with the flight over the ground inside a transfer (the UAV rests
 // between them, so it is up before it flies over the wall), and only transfers that are one
 // straight leg (the ground under them at least the clearance below both ends) are flown through.
@@ -87,7 +90,7 @@ struct SmoothTrajectory {
   std::vector<SmoothRun> runs;
   std::vector<int> run_of_step;  // index into runs, -1 for a step flown stop-and-go
   size_t flown_through = 0;      // boundaries inside runs
-  size_t slowed = 0;             // of those, boundaries whose steps had to be slowed
+  size_t slowed = 0;             // of those, boundaries the checks had to slow (or stop at)
   size_t split = 0;              // boundaries that qualified but had to stop
   size_t stopped_runs = 0;       // runs flown stop-and-go after all, being no faster smooth
 };

@@ -204,6 +204,45 @@ TEST(SmoothTrajectory, FreeFlightsGoOnTheirOwnClockUntilTheirPoseIsNeeded) {
   EXPECT_GT(rejoined_in_a_run, 0) << "no free flight ended inside a run: that case went untested";
 }
 
+// Two UAVs of a line flying in lockstep down a straight corridor, one with legs of 1.6 m, the
+// other of 1.4 or 1.6 m, then both turning (a right angle, then 45 degrees) and going on: every
+// straight step away from the turns and the ends takes its longest leg at max_speed (the crossing
+// speeds' fixed point: the UAV that sets a step's length flies through at full speed), the turns
+// are crossed without a slowdown found by the checks (the corner's speed is where the crossing
+// starts), and each turn costs less than a stop would.
+TEST(SmoothTrajectory, StraightStepsTakeTheirLongestLegAtFullSpeed) {
+  const auto terrain = gs::testing::flat_terrain(120, 120, 0.5);
+  const gs::MotionLimits lim = limits();
+  std::vector<std::vector<Point3>> waypoints(2);
+  const int straight = 14;
+  for (int u = 0; u < 2; ++u) {
+    double x = 10, y = 10 + 2.0 * u;
+    waypoints[u].push_back({x, y, 6});
+    for (int k = 1; k <= straight; ++k) waypoints[u].push_back({x += (u == 1 && k % 3 == 0 ? 1.4 : 1.6), y, 6});
+    for (int k = 1; k <= straight; ++k) waypoints[u].push_back({x, y += 1.6, 6});
+    for (int k = 1; k <= straight; ++k) waypoints[u].push_back({x += 1.6 * std::sqrt(0.5), y += 1.6 * std::sqrt(0.5), 6});
+  }
+  const gs::Plan plan = gs::testing::plan_from_waypoints(waypoints, terrain, mission_of(lim), true);
+  const gs::SmoothTrajectory smooth = gs::smooth_trajectory(plan, terrain, lim);
+  ASSERT_EQ(smooth.runs.size(), 1u);
+  EXPECT_EQ(smooth.slowed, 0u) << "a turn needed a slowdown the corner's speed did not foresee";
+  gs::Plan timed = plan;
+  gs::time_plan(timed, terrain, lim, smooth);
+  auto end = [&](size_t k) { return std::max(timed.uavs[0].planned_arrival[k], timed.uavs[1].planned_arrival[k]); };
+  // Steps far enough from a turn or an end that its slowing reaches no further.
+  for (int segment = 0; segment < 3; ++segment)
+    for (int k = 5; k <= straight - 5; ++k) {
+      const size_t step = static_cast<size_t>(segment * straight + k);
+      EXPECT_NEAR(end(step) - end(step - 1), 1.6, 1e-6) << "step " << step;
+    }
+  // A turn (both boundaries it touches): at most a stop's cost (starting and stopping at 1 m/s² takes 1 s).
+  for (size_t turn : {static_cast<size_t>(straight), static_cast<size_t>(2 * straight)}) {
+    const double around = end(turn + 1) - end(turn - 1);
+    EXPECT_GT(around, 3.2) << "a turn cannot be flown at full speed within the tolerance";
+    EXPECT_LT(around, 3.2 + 1.0) << "turn at step " << turn;
+  }
+}
+
 TEST(SmoothTrajectory, ModeNames) {
   EXPECT_EQ(gs::trajectory_mode("smooth"), gs::TrajectoryMode::smooth);
   EXPECT_EQ(gs::trajectory_mode("stop-and-go"), gs::TrajectoryMode::stop_and_go);
