@@ -171,10 +171,10 @@ TEST(SmoothTrajectory, FreeFlightsGoOnTheirOwnClockUntilTheirPoseIsNeeded) {
       gs::Plan timed = plan;
       const gs::SmoothTrajectory trajectory = smooth ? gs::smooth_trajectory(plan, terrain, lim) : gs::SmoothTrajectory{};
       gs::time_plan(timed, terrain, lim, trajectory);
-      auto step_start = [&](size_t k) {  // the latest arrival of the UAVs the step waits for
+      auto step_start = [&](size_t k) {  // the latest arrival of the UAVs the step waits for: held before it, or landing from a free flight
         double t = 0;
         for (size_t i = 0; i < timed.uavs.size(); ++i)
-          if (timed.uavs[i].phase[k] != gs::kFreePhase) t = std::max(t, timed.uavs[i].planned_arrival[k - 1]);
+          if (timed.uavs[i].phase[k - 1] != gs::kFreePhase || timed.uavs[i].phase[k] != gs::kFreePhase) t = std::max(t, timed.uavs[i].planned_arrival[k - 1]);
         return t;
       };
       // Inside a run the flight leaves once the UAV has settled on its waypoint.
