@@ -267,7 +267,7 @@ TEST(CoverLine, GroovedCorridorIsCovered) {
     step.lines.push_back({{world(t, c + 0.5, 1.5), world(t, c + 0.5, 40.5)}, 0});
     plan.steps.push_back(step);
   }
-  plan.steps.push_back({{{{world(t, 1.5, 20.5), world(t, 298.5, 20.5)}, 0}}, -1});
+  plan.steps.push_back({{{{world(t, 1.5, 20.5), world(t, 298.5, 20.5)}, 0}}, -1, {}});
   auto poses = gs::cover::cover_sweep(t, plan, gs::testing::freiburg_sensing(), on_threads(2));
   EXPECT_GT(expect_covered(t, plan, poses, gs::testing::freiburg_sensing()), 1000u);
   // Along the corridor, the grooves need a UAV close above each one.
@@ -312,8 +312,8 @@ TEST(CoverSweep, PosesOfOneStepAreDistinctAndTeamSizeIsTheLargestStep) {
   Terrain25D t = gs::testing::flat_terrain(300, 100);
   gs::SweepPlan plan;
   gs::Polyline a{world(t, 10.5, 50.5), world(t, 250.5, 50.5)};
-  plan.steps.push_back({{{a, 0}, {a, 0}}, 0});  // the same line twice
-  plan.steps.push_back({{{{world(t, 10.5, 20.5), world(t, 40.5, 20.5)}, 0}}, 1});
+  plan.steps.push_back({{{a, 0}, {a, 0}}, 0, {}});  // the same line twice
+  plan.steps.push_back({{{{world(t, 10.5, 20.5), world(t, 40.5, 20.5)}, 0}}, 1, {}});
   plan.steps.push_back({});                       // a step without lines
   auto poses = gs::cover::cover_sweep(t, plan, gs::testing::freiburg_sensing(), {});
   ASSERT_EQ(poses.steps.size(), 3u);
@@ -332,9 +332,9 @@ TEST(CoverSweep, ZeroLengthLinesGetNoPoseBesideARealLine) {
   gs::SweepPlan plan;
   const Point2 corner = world(t, 280.5, 90.5);
   gs::Polyline real{world(t, 10.5, 50.5), world(t, 40.5, 50.5)};  // 4.5 m: one pose
-  plan.steps.push_back({{{{corner}, 0}}, -1});                        // the root alone
-  plan.steps.push_back({{{real, 0.7}, {{corner, corner}, 0}}, 0});   // a real line and a point
-  plan.steps.push_back({{{{corner}, 0}, {real, 0.7}}, 0});
+  plan.steps.push_back({{{{corner}, 0}}, -1, {}});                        // the root alone
+  plan.steps.push_back({{{real, 0.7}, {{corner, corner}, 0}}, 0, {}});   // a real line and a point
+  plan.steps.push_back({{{{corner}, 0}, {real, 0.7}}, 0, {}});
   auto poses = gs::cover::cover_sweep(t, plan, gs::testing::freiburg_sensing(), {});
   ASSERT_EQ(poses.steps.size(), 3u);
   ASSERT_EQ(poses.steps[0].poses.size(), 1u);

@@ -35,7 +35,7 @@ gs::SweepPlan sweeping_line(const Terrain25D& t, double step) {
   const double top = t.geo.origin_y - 0.01, bottom = t.geo.origin_y - t.height.rows * t.geo.resolution + 0.01;
   for (double col = 0.5; col < t.height.cols; col += step) {
     const double x = t.geo.origin_x + col * t.geo.resolution;
-    plan.steps.push_back({{{{{x, top}, {x, bottom}}, 0, false}}, -1});
+    plan.steps.push_back({{{{{x, top}, {x, bottom}}, 0, false}}, -1, {}});
   }
   return plan;
 }
