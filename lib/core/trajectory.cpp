@@ -182,6 +182,11 @@ struct Problem {
   // legs turn by `chord` = |d' − d|: the averages read the approach and the departure for half
   // - offset seconds on each side, and the cut this leaves, start_displacement × chord, must
   // stay within kCornerMargin of the tolerance (a straight stop: stop_offset).
+  // The fastest crossing of a turn by `chord` whose cut keeps within kCornerMargin of the tolerance.
+  double corner_speed(double chord) const {
+    const double cut = corner_cut * chord;
+    return cut > 0 ? std::min(limits.max_speed, kCornerMargin * kSmoothReferenceTolerance / cut) : limits.max_speed;
+  }
   double turn_offset(double chord) const {
     const double allowed = kCornerMargin * kSmoothReferenceTolerance / std::max(chord, 1e-12);
     size_t j = 0;
@@ -280,9 +285,7 @@ Built build_run(const Problem& pb, size_t first, size_t last, const std::vector<
   // keeps that within the tolerance (less a margin for the speed changes around it) is where the
   // crossing starts; the checks below slow it further where they must.
   auto corner_speed = [&](size_t k, size_t i) {
-    const double chord = (direction(k + 1, i) - direction(k, i)).head<2>().norm();
-    const double cut = pb.corner_cut * chord;
-    return cut > 0 ? kCornerMargin * kSmoothReferenceTolerance / cut : v;
+    return pb.corner_speed((direction(k + 1, i) - direction(k, i)).head<2>().norm());
   };
   auto crossing_speeds = [&] {
     for (size_t k = first; k < last; ++k)
@@ -549,7 +552,7 @@ SmoothTrajectory smooth_trajectory(const Plan& plan, const Terrain25D& terrain, 
       const Eigen::Vector3d& db = pb.legs[k + 1][i].displacement.front();
       const double chord = (db / db.norm() - da / da.norm()).norm();
       if (chord * limits.max_speed > limits.max_acceleration * pb.window) continue;
-      const double corner = std::min(limits.max_speed, kCornerMargin * kSmoothReferenceTolerance / std::max(pb.corner_cut * chord, 1e-12));
+      const double corner = pb.corner_speed(chord);
       const double offset = pb.turn_offset(chord);
       if (offset < pb.half * (1 - corner / limits.max_speed)) {
         crossing[k][i].stop = true;
