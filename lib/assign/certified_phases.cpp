@@ -24,6 +24,9 @@ std::vector<int> compact(std::vector<int> phases, const std::vector<char>& free)
   return phases;
 }
 
+// Idle UAVs tried as the next guard, nearest to the door first.
+constexpr size_t kGuardCandidates = 4;
+
 std::vector<char> free_of(const std::vector<int>& phases) {
   std::vector<char> free(phases.size());
   for (size_t i = 0; i < phases.size(); ++i) free[i] = phases[i] == kFreePhase;
@@ -183,78 +186,117 @@ std::vector<int> merged_waves(certify::Certifier& certifier, const std::vector<P
   return phases;
 }
 
-GuardedRepair certified_with_guards(certify::Certifier& certifier, const std::vector<Point2>& from_in,
-                                    const std::vector<Point2>& to, const std::vector<int>& phases,
-                                    const std::vector<char>& idle, int step) {
+namespace {
+
+size_t leaked_cells(const PhaseRepair& p) { return p.failure ? p.failure->cells : 0; }
+
+// Guards added one at a time (see the header), each the best of the `candidates` idle UAVs nearest
+// to the door; `hold`: a UAV in the cover may also guard where it is. `unguarded` is the repair
+// without guards. The certifier keeps the relocations of the guards it returns.
+GuardedRepair guard_search(certify::Certifier& certifier, const std::vector<Point2>& from_in,
+                           const std::vector<Point2>& to, const std::vector<int>& phases,
+                           const std::vector<char>& idle, int step, const PhaseRepair& unguarded,
+                           size_t candidates, bool hold) {
   GuardedRepair r;
   r.to = to;
   r.from = from_in;
   const std::vector<Point2>& from = r.from;
-  r.phases = certified_phases(certifier, from, to, phases, step);
+  r.phases = unguarded;
   std::vector<int> planned = phases;  // the phases before repair, guards in front
   std::vector<char> free = idle;
   while (r.phases.failure) {
     const certify::TransitionFailure& f = *r.phases.failure;
     // Where to hover: above the door, or where a UAV the failure names leaves from (the guard
-    // keeps its footprint while it flies).
+    // keeps its footprint while it flies), or, for a UAV in the cover now, where it is (it holds
+    // there instead of leaving: a UAV that was to fly ahead keeps its footprint one step longer).
     std::vector<Point2> places{f.door_position};
     for (int u : f.uavs) places.push_back(from[static_cast<size_t>(u)]);
-    std::optional<size_t> guard;
-    double best = 0;
-    for (size_t i = 0; i < free.size(); ++i) {
-      if (!free[i]) continue;
-      const double d = std::hypot(from[i].x() - places[0].x(), from[i].y() - places[0].y());
-      if (!guard || d < best) {
-        guard = i;
-        best = d;
+    // The idle UAVs nearest to the door are tried, each at every place; the one that leaks least
+    // is kept.
+    std::vector<std::pair<double, size_t>> nearest;
+    for (size_t i = 0; i < free.size(); ++i)
+      if (free[i]) nearest.push_back({std::hypot(from[i].x() - places[0].x(), from[i].y() - places[0].y()), i});
+    if (nearest.empty()) break;
+    std::sort(nearest.begin(), nearest.end());
+    if (nearest.size() > candidates) nearest.resize(candidates);
+    struct Tried {
+      size_t guard;
+      std::vector<int> phases;
+      PhaseRepair repair;
+      std::vector<Point2> to;
+      bool relocates;
+    };
+    std::optional<Tried> kept;
+    auto leaked = leaked_cells;
+    for (const auto& [distance, guard] : nearest) {
+      // A guard is in the protocol's waves (a free UAV sent as a guard is free no longer).
+      std::vector<int> guarded = planned;
+      std::vector<char> stays_free = free_of(planned);
+      for (size_t i = 0; i < guarded.size(); ++i) {
+        const bool is_guard = i == guard || std::find(r.guards.begin(), r.guards.end(), i) != r.guards.end();
+        if (is_guard) stays_free[i] = 0;
+        guarded[i] = is_guard ? 0 : planned[i] + (r.guards.empty() ? 1 : 0);
       }
-    }
-    if (!guard) break;
-    free[*guard] = 0;
-    // A guard is in the protocol's waves (a free UAV sent as a guard is free no longer).
-    std::vector<int> guarded = planned;
-    std::vector<char> stays_free = free_of(planned);
-    for (size_t i = 0; i < guarded.size(); ++i) {
-      const bool is_guard = i == *guard || std::find(r.guards.begin(), r.guards.end(), i) != r.guards.end();
-      if (is_guard) stays_free[i] = 0;
-      guarded[i] = is_guard ? 0 : planned[i] + (r.guards.empty() ? 1 : 0);
-    }
-    guarded = compact(guarded, stays_free);
-    // A free UAV (not in the cover now) is at its place when the step starts: its free flight goes
-    // there instead (relocate), and it hovers from the start rather than flying in first.
-    const bool relocates = !certifier.present(*guard);
-    const Point2 origin = from[*guard];
-    std::optional<PhaseRepair> kept;
-    std::vector<Point2> kept_to;
-    for (const Point2& place : places) {
-      std::vector<Point2> with_guard = r.to, start = from;
-      with_guard[*guard] = place;
-      if (relocates) {
-        certifier.relocate(*guard, place);
-        start[*guard] = place;
+      guarded = compact(guarded, stays_free);
+      // A free UAV (not in the cover now) is at its place when the step starts: its free flight
+      // goes there instead (relocate), and it hovers from the start rather than flying in first.
+      const bool relocates = !certifier.present(guard);
+      const Point2 origin = from[guard];
+      std::vector<Point2> own = places;
+      if (hold && !relocates) own.push_back(origin);
+      for (const Point2& place : own) {
+        std::vector<Point2> with_guard = r.to, start = from;
+        with_guard[guard] = place;
+        if (relocates) {
+          certifier.relocate(guard, place);
+          start[guard] = place;
+        }
+        PhaseRepair tried = certified_phases(certifier, start, with_guard, guarded, step);
+        if (!kept || leaked(tried) < leaked(kept->repair))
+          kept = Tried{guard, guarded, std::move(tried), std::move(with_guard), relocates};
+        if (!kept->repair.failure) break;
       }
-      PhaseRepair tried = certified_phases(certifier, start, with_guard, guarded, step);
-      const size_t leaked = tried.failure ? tried.failure->cells : 0;
-      if (!kept || leaked < (kept->failure ? kept->failure->cells : 0)) {
-        kept = std::move(tried);
-        kept_to = std::move(with_guard);
-      }
-      if (leaked == 0) break;
+      if (relocates) certifier.relocate(guard, origin);
+      if (!kept->repair.failure) break;
     }
-    if (kept->failure && kept->failure->cells >= f.cells) {
-      if (relocates) certifier.relocate(*guard, origin);
-      break;
+    if (leaked(kept->repair) >= f.cells) break;
+    const size_t guard = kept->guard;
+    free[guard] = 0;
+    if (kept->relocates) {
+      certifier.relocate(guard, kept->to[guard]);
+      r.from[guard] = kept->to[guard];
+      r.relocated.push_back(guard);
     }
-    if (relocates) {
-      certifier.relocate(*guard, kept_to[*guard]);
-      r.from[*guard] = kept_to[*guard];
-      r.relocated.push_back(*guard);
-    }
-    r.to = std::move(kept_to);
-    r.phases = std::move(*kept);
+    r.to = std::move(kept->to);
+    r.phases = std::move(kept->repair);
     r.phases.repaired = true;
-    planned = std::move(guarded);
-    r.guards.push_back(*guard);
+    planned = std::move(kept->phases);
+    r.guards.push_back(guard);
+  }
+  return r;
+}
+
+}  // namespace
+
+GuardedRepair certified_with_guards(certify::Certifier& certifier, const std::vector<Point2>& from,
+                                    const std::vector<Point2>& to, const std::vector<int>& phases,
+                                    const std::vector<char>& idle, int step) {
+  const PhaseRepair unguarded = certified_phases(certifier, from, to, phases, step);
+  // The nearest idle UAV first, as the repair always did: what it certifies stays as it was (and
+  // so do the ideal states after it). Only where that fails, the wider search.
+  GuardedRepair r = guard_search(certifier, from, to, phases, idle, step, unguarded, 1, false);
+  if (r.phases.failure) {
+    auto move_free = [&](const GuardedRepair& g, bool back) {
+      for (size_t u : g.relocated) certifier.relocate(u, back ? from[u] : g.to[u]);
+    };
+    move_free(r, true);
+    GuardedRepair wide = guard_search(certifier, from, to, phases, idle, step, unguarded, kGuardCandidates, true);
+    if (leaked_cells(wide.phases) < leaked_cells(r.phases)) {
+      r = std::move(wide);
+    } else {
+      move_free(wide, true);
+      move_free(r, false);
+    }
   }
   if (!r.phases.failure) {
     const std::vector<int> merged = merged_waves(certifier, r.to, r.phases.phases, step);

@@ -34,14 +34,18 @@ PhaseRepair certified_phases(certify::Certifier& certifier, const std::vector<Po
 
 // Where no order of departures closes a leak, a UAV that has no pose in this step (`idle`) can:
 // it flies, in a wave of its own before every other, to hover above the door the failure names
-// (TransitionFailure::door), or where one of the UAVs it names leaves from, whichever leaks least,
-// and holds the way shut while the others move. Guards are added one at a time, the idle UAV
-// nearest to the door first, each followed by certified_phases(), for as long as each one lowers
-// the leaked cells; a guard that does not is not kept. A guard that is free now (not in the
-// certifier's cover) does not fly in first: its free flight goes to its place instead
-// (Certifier::relocate), and it hovers there from the start of the step (`relocated`; `from` has
-// it there). `to` and the phases of the result are those to fly; `guards` the UAVs sent, in
-// order. Once certified, the waves are merged where the certificate allows (merged_waves).
+// (TransitionFailure::door), or where one of the UAVs it names leaves from, or (a UAV in the cover
+// now) stays where it is, whichever leaks least, and holds the way shut while the others move. The
+// last is what a UAV about to fly ahead needs when its own footprint is the way shut: a free UAV
+// leaves as the step starts, before the UAVs that take over its part have arrived, so it holds
+// for this step and flies ahead from the next. Guards are added one at a time, each followed by
+// certified_phases(): of the four idle UAVs nearest to the door, the one (and place) that leaks
+// least, for as long as each lowers the leaked cells; a guard that does not is not kept. A guard
+// that is free now (not in the certifier's cover) does not fly in first: its free flight goes to
+// its place instead (Certifier::relocate), and it hovers there from the start of the step
+// (`relocated`; `from` has it there). `to` and the phases of the result are those to fly;
+// `guards` the UAVs sent, in order. Once certified, the waves are merged where the certificate
+// allows (merged_waves).
 struct GuardedRepair {
   PhaseRepair phases;
   std::vector<Point2> from, to;

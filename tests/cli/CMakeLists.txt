@@ -84,9 +84,10 @@ endforeach()
 
 # Freiburg's plan flown again at the two timings that broke an earlier plan (0.5 m/s, where the
 # issue saw a gap open at t = 6629 s, and 4 m/s², where the UAVs overshot the protocol's
-# tolerance): verified and within the limits. Its plan is not certified (docs/RESULTS.md), so this
-# is evidence for these timings, not a proof for all; the other three variants were flown once and
-# are in docs/RESULTS.md (each takes minutes here). Labelled full-size, like Freiburg's pipeline.
+# tolerance): verified and within the limits. Its plan is certified (pipeline_freiburg requires
+# it), so these two flights check the certificate's claim at two timings; the other three variants
+# were flown once and are in docs/RESULTS.md (each takes minutes here). Labelled full-size, like
+# Freiburg's pipeline.
 add_test(NAME variants_freiburg
          COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/variants_test.sh ${PROJECT_SOURCE_DIR} ${GS_BIN}
                  ${CMAKE_BINARY_DIR}/pipeline ${CMAKE_BINARY_DIR}/variants freiburg --max-speed=0.5

@@ -1,18 +1,15 @@
 #!/usr/bin/env bash
 # pipeline_test.sh SOURCE_DIR BIN_DIR WORK_DIR MAP [--no-golden]: runs Makefile.pipeline on
 # maps/MAP, validates every JSON output (and the data in report.html) against its schema, checks the verdict and compares with
-# tests/golden/MAP, and (but for --no-golden) that the plan is certified (not with --no-golden: Freiburg, whose data is not bundled, has no golden files).
+# tests/golden/MAP, and that the plan is certified (--no-golden: Freiburg, whose data is not bundled, has no golden files).
 set -euo pipefail
 src=$1 bin=$2 work=$3 map=$4 golden=${5:-}
 out=$work/$map
 rm -rf "$out"
 mkdir -p "$work"
 cd "$src"
-# The bundled maps' plans must be certified for every timing; Freiburg's is not yet (docs/RESULTS.md):
-# its certificate is reported.
-certify=require
-[ "$golden" = --no-golden ] && certify=report
-make -s -f Makefile.pipeline MAP=maps/$map OUT="$out" BIN="$bin" GS=--quiet CERTIFY=$certify
+# Every map's plan must be certified for every timing (gs-certify exits 1 otherwise).
+make -s -f Makefile.pipeline MAP=maps/$map OUT="$out" BIN="$bin" GS=--quiet CERTIFY=require
 /usr/bin/python3 scripts/validate-json "$out"/*.json "$out"/report.html
 /usr/bin/python3 - "$out/verify.json" <<'PY'
 import json, sys

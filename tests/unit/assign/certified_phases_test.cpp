@@ -110,6 +110,28 @@ TEST(CertifiedPhases, AFreeGuardIsInPlaceBeforeTheStep) {
   EXPECT_THROW(certifier->relocate(0, {1.0, 1.0}), gs::Error) << "only a free UAV may be relocated";
 }
 
+// A barrier UAV that is to fly ahead (free from this step) leaves as the step starts, before its
+// replacement has arrived: no order of the waves closes that, and no other UAV is idle. It holds
+// where it is instead, for one step more, and the transition is certified.
+TEST(CertifiedPhases, AUavThatWasToFlyAheadHoldsUntilItsReplacementArrives) {
+  Barrier b;
+  visibility::DetectionSets sets(b.terrain, b.sensor);
+  auto certifier = swept_to_barrier(sets);
+  const std::vector<Point2> from = {{4.0, 1.275}, {0.6, 2.4}, {4.0, 3.525}};
+  certifier->check(from, {0, 0, 0});
+  certifier->advance(from, {0, 0, 0});
+  const std::vector<Point2> to = {{4.0, 1.275}, {4.0, 3.525}, {14.0, 2.4}};
+  const std::vector<int> phases = {0, 0, kFreePhase};
+  ASSERT_TRUE(certifier->check(to, phases, 5)) << "leaving at the start opens the barrier";
+  ASSERT_TRUE(certified_phases(*certifier, from, to, phases, 5).failure) << "no order of the waves helps";
+  const GuardedRepair r = certified_with_guards(*certifier, from, to, phases, {0, 0, 1}, 5);
+  ASSERT_FALSE(r.phases.failure);
+  ASSERT_EQ(r.guards, (std::vector<size_t>{2}));
+  EXPECT_TRUE(r.relocated.empty()) << "it was in the cover: it holds, it is not relocated";
+  EXPECT_GE(r.phases.phases[2], 0) << "it is in the step's waves, no longer free";
+  EXPECT_FALSE(certifier->check(r.to, r.phases.phases, 5));
+}
+
 TEST(CertifiedPhases, CompactPhasesKeepsTheOrderAndTheFreeUavs) {
   EXPECT_EQ(compact_phases({3, kFreePhase, 1, 3, 7}), (std::vector<int>{1, kFreePhase, 0, 1, 2}));
   EXPECT_EQ(compact_phases({kFreePhase, kFreePhase}), (std::vector<int>{kFreePhase, kFreePhase}));
