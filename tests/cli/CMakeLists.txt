@@ -71,7 +71,7 @@ set_tests_properties(pipeline_missing_uav_fails PROPERTIES LABELS pipeline FIXTU
 # terrains: the sanitizer run of scripts/test leaves them out, like the flight variants.
 # A seed written N+ must be certified: its plan is (docs/certificate.md's table), and a change that
 # loses one weakens the proof there.
-foreach(case "city;0.15;1+;2+;3+;4+" "city;1.5;5+;6+;7+" "forest;0.15;1+;2+;3+;4" "forest;2;5;6;7"
+foreach(case "city;0.15;1+;2+;3+;4+" "city;1.5;5+;6+;7+" "forest;0.15;1+;2+;3+;4" "forest;2;5+;6;7"
              "terraces;0.15;1+;2+;3+;4+" "terraces;1;5+;6+;7+")
   list(GET case 0 kind)
   list(GET case 1 res)
