@@ -65,6 +65,13 @@ add_test(NAME pipeline_missing_uav_fails
                  ${CMAKE_BINARY_DIR}/pipeline ${CMAKE_BINARY_DIR}/missing-uav corridor)
 set_tests_properties(pipeline_missing_uav_fails PROPERTIES LABELS pipeline FIXTURES_REQUIRED pipeline_corridor)
 
+# A plan the certificate refuses fails Makefile.pipeline's `all`, after the flight, the replay, the
+# pictures and the export are written; CERTIFY=report accepts it (refused_plan_test.sh).
+add_test(NAME pipeline_refused_plan_fails
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/refused_plan_test.sh ${PROJECT_SOURCE_DIR} ${GS_BIN}
+                 ${CMAKE_BINARY_DIR}/pipeline ${CMAKE_BINARY_DIR}/refused-plan corridor)
+set_tests_properties(pipeline_refused_plan_fails PROPERTIES LABELS pipeline FIXTURES_REQUIRED pipeline_corridor)
+
 # Maps the planner was not tuned on: 21 seeds of gs-make-terrain (city, forest, terraces; at
 # 0.15 m per cell and at 1–2 m), each planned, certified and flown; a certified plan must verify at
 # three speeds and a plan that does not verify must not be certified (terrains_test.sh). Labelled
