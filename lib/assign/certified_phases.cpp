@@ -227,7 +227,6 @@ GuardedRepair guard_search(certify::Certifier& certifier, const std::vector<Poin
       bool relocates;
     };
     std::optional<Tried> kept;
-    auto leaked = leaked_cells;
     for (const auto& [distance, guard] : nearest) {
       // A guard is in the protocol's waves (a free UAV sent as a guard is free no longer).
       std::vector<int> guarded = planned;
@@ -252,14 +251,14 @@ GuardedRepair guard_search(certify::Certifier& certifier, const std::vector<Poin
           start[guard] = place;
         }
         PhaseRepair tried = certified_phases(certifier, start, with_guard, guarded, step);
-        if (!kept || leaked(tried) < leaked(kept->repair))
+        if (!kept || leaked_cells(tried) < leaked_cells(kept->repair))
           kept = Tried{guard, guarded, std::move(tried), std::move(with_guard), relocates};
         if (!kept->repair.failure) break;
       }
       if (relocates) certifier.relocate(guard, origin);
       if (!kept->repair.failure) break;
     }
-    if (leaked(kept->repair) >= f.cells) break;
+    if (leaked_cells(kept->repair) >= f.cells) break;
     const size_t guard = kept->guard;
     free[guard] = 0;
     if (kept->relocates) {
