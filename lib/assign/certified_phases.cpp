@@ -26,6 +26,8 @@ std::vector<int> compact(std::vector<int> phases, const std::vector<char>& free)
 
 // Idle UAVs tried as the next guard, nearest to the door first.
 constexpr size_t kGuardCandidates = 4;
+// Of the (guard, place) pairs of the wider search, those whose phases are searched for splits.
+constexpr size_t kSplitPairs = 3;
 
 std::vector<char> free_of(const std::vector<int>& phases) {
   std::vector<char> free(phases.size());
@@ -227,8 +229,8 @@ GuardedRepair guard_search(certify::Certifier& certifier, const std::vector<Poin
       bool relocates;
     };
     std::optional<Tried> kept;
-    for (const auto& [distance, guard] : nearest) {
-      // A guard is in the protocol's waves (a free UAV sent as a guard is free no longer).
+    // A guard is in the protocol's waves (a free UAV sent as a guard is free no longer).
+    auto guarded_phases = [&](size_t guard) {
       std::vector<int> guarded = planned;
       std::vector<char> stays_free = free_of(planned);
       for (size_t i = 0; i < guarded.size(); ++i) {
@@ -236,26 +238,54 @@ GuardedRepair guard_search(certify::Certifier& certifier, const std::vector<Poin
         if (is_guard) stays_free[i] = 0;
         guarded[i] = is_guard ? 0 : planned[i] + (r.guards.empty() ? 1 : 0);
       }
-      guarded = compact(guarded, stays_free);
-      // A free UAV (not in the cover now) is at its place when the step starts: its free flight
-      // goes there instead (relocate), and it hovers from the start rather than flying in first.
-      const bool relocates = !certifier.present(guard);
-      const Point2 origin = from[guard];
-      std::vector<Point2> own = places;
-      if (hold && !relocates) own.push_back(origin);
-      for (const Point2& place : own) {
-        std::vector<Point2> with_guard = r.to, start = from;
-        with_guard[guard] = place;
-        if (relocates) {
-          certifier.relocate(guard, place);
-          start[guard] = place;
-        }
-        PhaseRepair tried = certified_phases(certifier, start, with_guard, guarded, step);
-        if (!kept || leaked_cells(tried) < leaked_cells(kept->repair))
-          kept = Tried{guard, guarded, std::move(tried), std::move(with_guard), relocates};
-        if (!kept->repair.failure) break;
+      return compact(guarded, stays_free);
+    };
+    // A free UAV (not in the cover now) is at its place when the step starts: its free flight goes
+    // there instead (relocate), and it hovers from the start rather than flying in first.
+    struct Pair {
+      size_t guard;
+      Point2 place;
+      size_t first_check;  // leaked cells with the planned phases, before any split
+    };
+    std::vector<Pair> pairs;
+    for (const auto& [distance, guard] : nearest) {
+      pairs.push_back({guard, places[0], 0});
+      for (size_t k = 1; k < places.size(); ++k) pairs.push_back({guard, places[k], 0});
+      if (hold && certifier.present(guard)) pairs.push_back({guard, from[guard], 0});
+    }
+    auto with_guard_at = [&](const Pair& pair, std::vector<Point2>& start) {
+      std::vector<Point2> with_guard = r.to;
+      with_guard[pair.guard] = pair.place;
+      start = from;
+      if (!certifier.present(pair.guard)) {
+        certifier.relocate(pair.guard, pair.place);
+        start[pair.guard] = pair.place;
       }
-      if (relocates) certifier.relocate(guard, origin);
+      return with_guard;
+    };
+    if (candidates > 1 && pairs.size() > kSplitPairs) {
+      // Many tries (the wider search): each pair is checked once with the planned phases, and only
+      // the pairs that leak least get the splits, which cost tens of checks each.
+      for (Pair& pair : pairs) {
+        std::vector<Point2> start;
+        const std::vector<Point2> with_guard = with_guard_at(pair, start);
+        const std::optional<certify::TransitionFailure> g = certifier.check(with_guard, guarded_phases(pair.guard), step);
+        pair.first_check = g ? g->cells : 0;
+        if (!certifier.present(pair.guard)) certifier.relocate(pair.guard, from[pair.guard]);
+      }
+      std::stable_sort(pairs.begin(), pairs.end(),
+                       [](const Pair& a, const Pair& b) { return a.first_check < b.first_check; });
+      pairs.resize(kSplitPairs);
+    }
+    for (const Pair& pair : pairs) {
+      const bool relocates = !certifier.present(pair.guard);
+      std::vector<Point2> start;
+      std::vector<Point2> with_guard = with_guard_at(pair, start);
+      std::vector<int> guarded = guarded_phases(pair.guard);
+      PhaseRepair tried = certified_phases(certifier, start, with_guard, guarded, step);
+      if (relocates) certifier.relocate(pair.guard, from[pair.guard]);
+      if (!kept || leaked_cells(tried) < leaked_cells(kept->repair))
+        kept = Tried{pair.guard, std::move(guarded), std::move(tried), std::move(with_guard), relocates};
       if (!kept->repair.failure) break;
     }
     if (leaked_cells(kept->repair) >= f.cells) break;

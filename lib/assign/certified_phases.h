@@ -40,7 +40,8 @@ PhaseRepair certified_phases(certify::Certifier& certifier, const std::vector<Po
 // leaves as the step starts, before the UAVs that take over its part have arrived, so it holds
 // for this step and flies ahead from the next. Guards are added one at a time, each followed by
 // certified_phases(): of the four idle UAVs nearest to the door, the one (and place) that leaks
-// least, for as long as each lowers the leaked cells; a guard that does not is not kept. A guard
+// least, for as long as each lowers the leaked cells (each pair of UAV and place is checked once
+// with the phases planned, and only the three that leak least are searched for splits); a guard that does not is not kept. A guard
 // that is free now (not in the certifier's cover) does not fly in first: its free flight goes to
 // its place instead (Certifier::relocate), and it hovers there from the start of the step
 // (`relocated`; `from` has it there). `to` and the phases of the result are those to fly;

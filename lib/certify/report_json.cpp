@@ -13,8 +13,8 @@ std::string certificate_summary(const CertificateReport& r, const GeoTransform& 
     const TransitionFailure& f = r.failures.front();
     s += "; first failure: step " + std::to_string(f.step) + ", wave " + std::to_string(f.wave) + ", " +
          std::to_string(f.cells) + " cells beyond the ideal state, first at cell (" + std::to_string(f.cell.col) +
-         ", " + std::to_string(f.cell.row) + ") = (" + shortest(f.position.x()) + ", " +
-         shortest(f.position.y()) + ")";
+         ", " + std::to_string(f.cell.row) + ") = (" + metres(f.position.x()) + ", " +
+         metres(f.position.y()) + ")";
     if (!f.uavs.empty()) {
       s += " near UAV " + std::to_string(f.uavs[0]);
       if (f.uavs.size() > 1) s += " and UAV " + std::to_string(f.uavs[1]);
@@ -23,7 +23,7 @@ std::string certificate_summary(const CertificateReport& r, const GeoTransform& 
   if (r.ideal_final_cells > 0) {
     const Point2 p = geo.cell_centre(*r.ideal_final_cell);
     s += "; the discrete plan leaves " + std::to_string(r.ideal_final_cells) + " cells contaminated, first at (" +
-         shortest(p.x()) + ", " + shortest(p.y()) + ")";
+         metres(p.x()) + ", " + metres(p.y()) + ")";
   }
   return s;
 }

@@ -16,4 +16,9 @@ std::string shortest(double v) {
   return std::string(buf, r.ptr);
 }
 
+std::string metres(double v) {
+  const double rounded = std::round(v * 1e6) / 1e6;
+  return shortest(rounded == 0 ? 0.0 : rounded);  // no "-0"
+}
+
 }  // namespace gs

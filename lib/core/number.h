@@ -7,4 +7,9 @@ namespace gs {
 
 std::string shortest(double v);
 
+// A computed coordinate in a message (a cell centre: origin + (col + 0.5) * size), in metres to
+// the micrometre, so that the float noise of the sum does not print ("2.3", not
+// "2.3000000000000003"). Data files keep full precision.
+std::string metres(double v);
+
 }  // namespace gs

@@ -335,7 +335,7 @@ std::vector<RepairStep> hold_invariant(const visibility::DetectionSets& sets, co
         const Cell x = cell_at(left_over.front());
         const Point2 at = terrain.geo.cell_centre(x);
         throw Error("cover: step " + std::to_string(t) + ": no pose keeps cell (" + std::to_string(x.col) + ", " +
-                    std::to_string(x.row) + ") at (" + shortest(at.x()) + ", " + shortest(at.y()) +
+                    std::to_string(x.row) + ") at (" + metres(at.x()) + ", " + metres(at.y()) +
                     ") clear behind the lines: nothing that hovers near it sees it");
       }
     }

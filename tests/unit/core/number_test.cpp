@@ -29,5 +29,16 @@ TEST(Shortest, ReadsBackToTheSameDouble) {
     EXPECT_EQ(std::strtod(shortest(v).c_str(), nullptr), v) << shortest(v);
 }
 
+TEST(Metres, ACellCentreReadsWithoutTheNoiseOfItsSum) {
+  // -23.3 + (256 + 0.5) * 0.1 as the raster computes a centre: 2.3500000000000014 in doubles.
+  const double centre = -23.3 + (256 + 0.5) * 0.1;
+  ASSERT_NE(shortest(centre), "2.35");
+  EXPECT_EQ(metres(centre), "2.35");
+  EXPECT_EQ(metres(0.1 + 0.2), "0.3");
+  EXPECT_EQ(metres(-2.3000000000000003), "-2.3");
+  EXPECT_EQ(metres(-1e-9), "0");
+  EXPECT_EQ(metres(512.000001), "512.000001");
+}
+
 }  // namespace
 }  // namespace gs
