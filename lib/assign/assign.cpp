@@ -10,6 +10,8 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/parallel.h"
+#include "core/progress.h"
 #include "assign/certified_phases.h"
 #include "core/terrain.h"
 
@@ -363,48 +365,72 @@ Plan assign_best_cover(const PoseSet& poses, const Terrain25D& terrain, const Mi
     return std::make_tuple(!certified, c.ideal_final_cells > 0, c.transitions - c.certified, p.team_size);
   };
   // Each candidate, then the best of them with its flights ahead spread, and free: two plans more
-  // than there are candidates.
-  const double parts = static_cast<double>(candidates.size() + (options.compare_fly_ahead ? 2 : 0));
-  auto plan_one = [&](size_t k, FlyAhead fly_ahead, double part) {
+  // than there are candidates. The plans are independent, so they are planned at once
+  // (options.threads) and ranked afterwards in the order below: the result is that of planning
+  // them one after another.
+  auto plan_one = [&](size_t k, FlyAhead fly_ahead, ProgressSink progress) {
     AssignOptions o = options;
     o.fly_ahead = fly_ahead;
     // Only the plans compared last are timed smooth (below): the candidates' rank does not read
     // times, and smooth timing is most of a plan's cost on Freiburg.
     o.trajectory = TrajectoryMode::stop_and_go;
-    o.progress = progress_part(options.progress, part / parts, (part + 1) / parts);
+    o.progress = std::move(progress);
     Plan plan = assign_plan(candidates[k], terrain, mission, o);
     plan.cover = candidates[k].method;
-    if (tried) {
-      const PlanCertificate& c = *plan.certificate;
-      tried->push_back(plan.cover +
-                       (fly_ahead == FlyAhead::direct ? "" : std::string(" (fly-ahead ") + fly_ahead_name(fly_ahead) + ")") +
-                       ": " + std::to_string(plan.team_size) + " UAVs, " + std::to_string(c.certified) + " of " +
-                       std::to_string(c.transitions) + " transitions certified, " +
-                       std::to_string(c.ideal_final_cells) + " cells left, " +
-                       std::to_string(static_cast<long long>(std::round(plan.planned_mission_time))) + " s");
-    }
     return plan;
   };
+  // gs-assign's log line of a plan, before its smooth timing (the mission time is stop-and-go).
+  auto tried_line = [](const Plan& plan, FlyAhead fly_ahead) {
+    const PlanCertificate& c = *plan.certificate;
+    return plan.cover +
+           (fly_ahead == FlyAhead::direct ? "" : std::string(" (fly-ahead ") + fly_ahead_name(fly_ahead) + ")") +
+           ": " + std::to_string(plan.team_size) + " UAVs, " + std::to_string(c.certified) + " of " +
+           std::to_string(c.transitions) + " transitions certified, " + std::to_string(c.ideal_final_cells) +
+           " cells left, " + std::to_string(static_cast<long long>(std::round(plan.planned_mission_time))) + " s";
+  };
+  const double share = options.compare_fly_ahead ? static_cast<double>(candidates.size()) / static_cast<double>(candidates.size() + 2) : 1;
+  const ProgressSink candidates_progress = progress_part(options.progress, 0, share);
+  ConcurrentParts bar(candidates_progress, candidates.size());
+  const FlyAhead first = options.compare_fly_ahead ? FlyAhead::direct : options.fly_ahead;
+  std::vector<std::optional<Plan>> planned(candidates.size());
+  parallel_for(candidates.size(), options.threads, [&](size_t k) { planned[k] = plan_one(k, first, bar.part(k)); });
   for (size_t k = 0; k < candidates.size(); ++k) {
-    Plan plan = plan_one(k, options.compare_fly_ahead ? FlyAhead::direct : options.fly_ahead, static_cast<double>(k));
-    if (!best || rank(plan) < rank(*best)) {
-      best = std::move(plan);
+    if (tried) tried->push_back(tried_line(*planned[k], first));
+    if (!best || rank(*planned[k]) < rank(*best)) {
+      best = std::move(planned[k]);
       best_index = k;
     }
   }
   // The kept cover with its flights ahead spread over the steps before their poses, and with them
   // free: kept instead when the certificate ranks it no worse and the mission is shorter (town
   // 2824 s -> 1996 s spread, both certified; on Freiburg spreading leaves more transitions
-  // uncertified).
-  const double last = static_cast<double>(candidates.size());
-  if (options.trajectory == TrajectoryMode::smooth) time_smooth(*best, terrain, MotionLimits::of(mission));
-  if (!options.compare_fly_ahead) return std::move(*best);
-  for (FlyAhead mode : {FlyAhead::spread, FlyAhead::free}) {
-    Plan other = plan_one(best_index, mode, last + (mode == FlyAhead::free ? 1 : 0));
-    if (options.trajectory == TrajectoryMode::smooth) time_smooth(other, terrain, MotionLimits::of(mission));
-    if (rank(other) < rank(*best) ||
-        (rank(other) == rank(*best) && other.planned_mission_time < best->planned_mission_time))
-      best = std::move(other);
+  // uncertified). The kept plan's smooth timing and the two plans run at once.
+  const MotionLimits limits = MotionLimits::of(mission);
+  const bool smooth = options.trajectory == TrajectoryMode::smooth;
+  if (!options.compare_fly_ahead) {
+    if (smooth) time_smooth(*best, terrain, limits);
+    return std::move(*best);
+  }
+  const ProgressSink last_progress = progress_part(options.progress, share, 1);
+  ConcurrentParts last_bar(last_progress, 2);
+  const FlyAhead others[] = {FlyAhead::spread, FlyAhead::free};
+  std::vector<std::optional<Plan>> other(2);
+  std::string other_lines[2];
+  parallel_for(3, options.threads, [&](size_t k) {
+    if (k == 2) {
+      if (smooth) time_smooth(*best, terrain, limits);
+      return;
+    }
+    Plan p = plan_one(best_index, others[k], last_bar.part(k));
+    other_lines[k] = tried_line(p, others[k]);
+    if (smooth) time_smooth(p, terrain, limits);
+    other[k] = std::move(p);
+  });
+  for (size_t k = 0; k < 2; ++k) {
+    std::optional<Plan>& p = other[k];
+    if (tried) tried->push_back(other_lines[k]);
+    if (rank(*p) < rank(*best) || (rank(*p) == rank(*best) && p->planned_mission_time < best->planned_mission_time))
+      best = std::move(p);
   }
   return std::move(*best);
 }

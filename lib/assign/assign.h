@@ -42,6 +42,10 @@ struct AssignOptions {
   // assign_best_cover only: plan the kept cover with every way of flying ahead and keep the best
   // (true), or plan every cover with `fly_ahead` alone (false).
   bool compare_fly_ahead = true;
+  // assign_best_cover only: the candidate plans planned at once (0: one per core; each is
+  // independent, so the result does not depend on it). The certificate's own threads are
+  // certificate.threads.
+  int threads = 0;
   // Told the steps assigned and timed so far (core/progress.h); no effect on the plan.
   ProgressSink progress;
 };

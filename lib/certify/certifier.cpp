@@ -76,7 +76,6 @@ class BoundState {
 
 }  // namespace engine
 
-using detail::parallel_for;
 using detail::point_segment_distance;
 using engine::BoundState;
 

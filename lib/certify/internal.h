@@ -2,37 +2,18 @@
 // Helpers shared by the files of the certify module; not part of its interface.
 #include <algorithm>
 #include <cstdint>
-#include <atomic>
 #include <cmath>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "core/geometry.h"
 #include "core/motion.h"
+#include "core/parallel.h"
 
 namespace gs::certify::detail {
 
 inline double point_segment_distance(const Point2& p, const Point2& a, const Point2& b) {
   return distance_from_reference(p.x(), p.y(), a.x(), a.y(), b.x(), b.y());  // core/motion.h
-}
-
-// Runs f(0) .. f(count - 1) on `threads` threads (0: one per core).
-template <class F>
-void parallel_for(size_t count, int threads, F&& f) {
-  const size_t workers = std::min<size_t>(count, threads > 0 ? static_cast<size_t>(threads)
-                                                             : std::max(1u, std::thread::hardware_concurrency()));
-  if (workers <= 1) {
-    for (size_t i = 0; i < count; ++i) f(i);
-    return;
-  }
-  std::atomic<size_t> next{0};
-  std::vector<std::thread> pool;
-  for (size_t w = 0; w < workers; ++w)
-    pool.emplace_back([&] {
-      for (size_t i = next++; i < count; i = next++) f(i);
-    });
-  for (auto& t : pool) t.join();
 }
 
 // Calls f(j) for the row-major index j of each of the up to eight neighbours of cell i in a

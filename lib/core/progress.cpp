@@ -14,4 +14,15 @@ ProgressSink progress_part(const ProgressSink& whole, double begin, double end) 
   };
 }
 
+ProgressSink ConcurrentParts::part(size_t k) {
+  if (!whole_) return {};
+  return [this, k](size_t done, size_t total) {
+    share_[k].store(total > 0 ? std::min(1.0, static_cast<double>(done) / static_cast<double>(total)) : 0.0,
+                    std::memory_order_relaxed);
+    double sum = 0;
+    for (const auto& f : share_) sum += f.load(std::memory_order_relaxed);
+    report_progress(whole_, static_cast<size_t>(1000 * sum / static_cast<double>(share_.size())), 1000);
+  };
+}
+
 }  // namespace gs

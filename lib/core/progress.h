@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstddef>
 #include <functional>
+#include <vector>
 
 namespace gs {
 
@@ -17,6 +18,19 @@ using ProgressSink = std::function<void(size_t done, size_t total)>;
 // [begin, end) of the whole (fractions of 1), so a stage with a quick and a slow phase gives one
 // bar that does not jump back to 0 between them. Empty when `whole` is.
 ProgressSink progress_part(const ProgressSink& whole, double begin, double end);
+
+// One bar over parts that advance at the same time (core/parallel.h): each part's sink records its
+// own fraction done, and the whole is told their mean. The parts' sinks refer to this object, which
+// must outlive them.
+class ConcurrentParts {
+ public:
+  ConcurrentParts(const ProgressSink& whole, size_t parts) : whole_(whole), share_(parts) {}
+  ProgressSink part(size_t k);  // empty when the whole is
+
+ private:
+  const ProgressSink& whole_;
+  std::vector<std::atomic<double>> share_;
+};
 
 // A count that worker threads advance together (atomically), each advance reported to the sink.
 // `total` may be 0 (nothing is then reported).

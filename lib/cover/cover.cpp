@@ -1,18 +1,16 @@
 #include "cover/cover.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <iterator>
 #include <limits>
 #include <map>
 #include <optional>
 #include <set>
 #include <sstream>
-#include <thread>
 
 #include "core/error.h"
+#include "core/parallel.h"
 #include "cover/distance.h"
 #include "cover/invariant.h"
 #include "core/motion.h"
@@ -294,34 +292,14 @@ std::vector<Cell> cover_line(const visibility::DetectionSets& sets, const std::v
 
 namespace {
 
-// The threads CoverOptions::threads asks for (0: one per core).
-int worker_threads(const CoverOptions& options) {
-  return options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-}
-
 // Runs fn(t) for every step on `threads` threads, advancing `done` after each; rethrows the error a
 // single thread would have met first.
 template <class Fn>
 void for_each_step(size_t steps, int threads, ProgressCounter& done, const Fn& fn) {
-  std::vector<std::exception_ptr> errors(steps);
-  std::atomic<size_t> next{0};
-  auto work = [&] {
-    for (size_t t; (t = next.fetch_add(1)) < steps;) {
-      try {
-        fn(t);
-      } catch (...) {
-        errors[t] = std::current_exception();
-      }
-      done.advance();
-    }
-  };
-  threads = static_cast<int>(std::min<size_t>(static_cast<size_t>(std::max(threads, 1)), std::max<size_t>(steps, 1)));
-  std::vector<std::thread> pool;
-  for (int i = 1; i < threads; ++i) pool.emplace_back(work);
-  work();
-  for (auto& th : pool) th.join();
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  parallel_for(steps, threads, [&](size_t t) {
+    fn(t);
+    done.advance();
+  });
 }
 
 }  // namespace
@@ -352,7 +330,7 @@ PoseSet cover_once(const visibility::DetectionSets& sets, const SweepPlan& sweep
   if (!(sets.sensor().sensor_range > 0))
     throw Error("cover: the sensor range must be > 0, got " + fmt(sets.sensor().sensor_range));
   const size_t steps = sweep.steps.size();
-  const int threads = worker_threads(options);
+  const int threads = worker_threads(options.threads);
   // One bar over the passes, each weighted by its share of the time on Freiburg: rasterising is
   // quick, covering the lines and what they passed over take most of it, the cells no pose sees
   // (one pass over E against every line cell) the rest.
@@ -591,20 +569,8 @@ PoseSet cover_sweep(const visibility::DetectionSets& sets, const SweepPlan& swee
   };
   std::vector<Placed> all(tasks.size());
   // One bar: each cover's share of the work, summed (each advances on its own).
-  std::vector<std::atomic<double>> share(tasks.size());
-  auto sink_of = [&](size_t k) -> ProgressSink {
-    if (!options.progress) return {};
-    return [&, k](size_t done, size_t total) {
-      share[k].store(static_cast<double>(done) / static_cast<double>(total), std::memory_order_relaxed);
-      double sum = 0;
-      for (const auto& f : share) sum += f.load(std::memory_order_relaxed);
-      report_progress(options.progress, static_cast<size_t>(1000 * sum / static_cast<double>(share.size())), 1000);
-    };
-  };
-  const int threads = worker_threads(options);
-  const ProgressSink nobody;
-  ProgressCounter unreported(nobody, 0);
-  for_each_step(tasks.size(), threads, unreported, [&](size_t k) {
+  ConcurrentParts bar(options.progress, tasks.size());
+  parallel_for(tasks.size(), options.threads, [&](size_t k) {
     const Task& task = tasks[k];
     CoverOptions o = options;
     o.set_cover.exact = task.exact;
@@ -613,7 +579,7 @@ PoseSet cover_sweep(const visibility::DetectionSets& sets, const SweepPlan& swee
       o.swept_ends = o.swept_line = 0;
       o.unseen_cells = false;
     }
-    o.progress = sink_of(k);
+    o.progress = bar.part(k);
     SetCoverTally tally;
     PoseSet poses = cover_once(sets, sweep, o, tally);
     const std::string method = std::string(task.held ? "invariant" : "passes") + (task.exact ? "-exact" : "");

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Same inputs, same bytes: the corridor chain run three times, in three folders, with
---threads 1, 2 and 2 again for the tools that take --threads (gs-cover, gs-verify); every output
+--threads 1, 2 and 2 again for the tools that take --threads (gs-cover, gs-assign, gs-verify); every output
 of every stage (JSON, GeoTIFF, flight log CSV, PNG and SVG pictures, the HTML report) must be byte-identical across the
 runs. Each run feeds its own earlier outputs to its later stages, so a difference anywhere shows.
 
@@ -13,7 +13,7 @@ import sys
 SOURCE, BIN, WORK = (pathlib.Path(a).resolve() for a in sys.argv[1:4])
 MAP = str(SOURCE / "maps" / "corridor" / "map.json")
 MISSION = str(SOURCE / "maps" / "corridor" / "mission.json")
-THREADED = {"gs-cover", "gs-verify"}
+THREADED = {"gs-cover", "gs-assign", "gs-verify"}
 
 
 def chain(out: pathlib.Path, threads: int) -> None:

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
     bool no_certify = false;
     std::string trajectory = "smooth";
     std::string fly_ahead = "best";
+    int threads = 0;
   } opt;
   const std::vector<std::string>& keys = gs::stage_parameter_keys("assign");
   return gs::run_tool(
@@ -43,6 +44,9 @@ int main(int argc, char** argv) {
                        "kept cover; the one the certificate ranks first, then the shortest mission)")
             ->check(CLI::IsMember({"best", "direct", "spread", "free"}))
             ->capture_default_str();
+        app.add_option("--threads", opt.threads,
+                       "Worker threads (0: one per core): the candidate plans, and the certificate's footprints")
+            ->capture_default_str();
         gs::add_max_cells_option(app, opt.max_cells);
         gs::add_mission_options(app, opt.mission, keys);
       },
@@ -60,6 +64,8 @@ int main(int argc, char** argv) {
           o.compare_fly_ahead = opt.fly_ahead == "best";
           if (opt.fly_ahead == "spread") o.fly_ahead = gs::assign::FlyAhead::spread;
           if (opt.fly_ahead == "free") o.fly_ahead = gs::assign::FlyAhead::free;
+          o.threads = opt.threads;
+          o.certificate.threads = opt.threads;
           o.progress = progress.sink();
           return o;
         }(), &tried);

@@ -26,6 +26,21 @@ TEST(ProgressPart, MapsAPhaseIntoItsShareOfTheWhole) {
   EXPECT_DOUBLE_EQ(static_cast<double>(seen[2].first) / total, 1.0);
 }
 
+TEST(ConcurrentParts, TheWholeIsTheMeanOfItsParts) {
+  std::vector<std::pair<size_t, size_t>> seen;
+  const ProgressSink whole = [&](size_t done, size_t total) { seen.emplace_back(done, total); };
+  ConcurrentParts parts(whole, 4);
+  const ProgressSink first = parts.part(0), third = parts.part(2);
+  first(1, 2);   // 0.5 of one part in four
+  third(3, 3);   // and a whole part
+  first(4, 2);   // more than its total counts as done
+  ASSERT_EQ(seen.size(), 3u);
+  EXPECT_EQ(seen[0], std::make_pair(size_t{125}, size_t{1000}));
+  EXPECT_EQ(seen[1], std::make_pair(size_t{375}, size_t{1000}));
+  EXPECT_EQ(seen[2], std::make_pair(size_t{500}, size_t{1000}));
+  EXPECT_FALSE(ConcurrentParts(ProgressSink{}, 2).part(0));
+}
+
 TEST(ProgressPart, OfNobodyIsNobody) { EXPECT_FALSE(progress_part(ProgressSink{}, 0, 1)); }
 
 TEST(ProgressCounter, WorkersTogetherReachTheTotalExactlyOnce) {
