@@ -249,8 +249,7 @@ GuardedRepair guard_search(certify::Certifier& certifier, const std::vector<Poin
     };
     std::vector<Pair> pairs;
     for (const auto& [distance, guard] : nearest) {
-      pairs.push_back({guard, places[0], 0});
-      for (size_t k = 1; k < places.size(); ++k) pairs.push_back({guard, places[k], 0});
+      for (const Point2& place : places) pairs.push_back({guard, place, 0});
       if (hold && certifier.present(guard)) pairs.push_back({guard, from[guard], 0});
     }
     auto with_guard_at = [&](const Pair& pair, std::vector<Point2>& start) {
